@@ -137,6 +137,69 @@ def speed(symbolizer: Symbolizer, folder: Path, runs: int) -> None:
     )
 
 
+def start_up(runs: int) -> None:
+    """CPU seconds to build each decoder: on the whole dictionary, or (as now) on just the words needed."""
+    import pocketsphinx
+
+    from lang2sym.audio.domain_lm import dictionary_for, model_path
+
+    def cpu(**kwargs) -> float:
+        return timed(lambda: pocketsphinx.Decoder(loglevel="FATAL", **kwargs), runs)[1]
+
+    model = str(model_path())
+    print(
+        f"decoder start-up, CPU s, median of {runs}: aligner on the whole dictionary {cpu(lm=None):.3f}, "
+        f"on an empty one (now) {cpu(lm=None, dict=os.devnull):.3f}; route-LM recognizer on the whole "
+        f"dictionary {cpu(lm=model):.3f}, on the model's words (now) "
+        f"{cpu(lm=model, dict=str(dictionary_for(model_path()))):.3f}"
+    )
+
+
+def first_pass(n: int, folder: Path) -> None:
+    """How often the strict grammar pass alone aligns clean synthetic speech (digital silence between
+    words), with the noise floor under the recording's level (now) and with a fixed -74 dBFS floor."""
+    from lang2sym.audio import align, sphinx
+    from lang2sym.audio.reading import load_audio
+    from lang2sym.audio.transcript import tokenize
+
+    decoder, items = sphinx.aligner(True), []
+    for k in range(n):
+        text = realizer_sentence(50_000_000 + k)
+        samples, rate = speak(html.escape(text), folder / "clean.wav", ("en", "en-us")[k % 2])
+        said = [sphinx.dictionary_words(decoder, t.words, []) for t in tokenize(text)]
+        items.append((load_audio((samples, rate)).samples, said, [w for ws in said for w in ws]))
+    now, aligned = sphinx.FLOOR_DB, []
+    for floor in (now, -200.0):  # -200: the floor's minimum, -74 dBFS, applies
+        sphinx.FLOOR_DB = floor
+        aligned.append(
+            sum(align._matches(align._grammar_pass(decoder, s, said), flat) for s, said, flat in items)
+        )
+    sphinx.FLOOR_DB = now
+    print(
+        f"first (strict) pass on {n} clean espeak-ng utterances (en and en-us): aligned {aligned[0]}/{n} "
+        f"with the floor {now:.0f} dB under the mean level, {aligned[1]}/{n} with a fixed -74 dBFS floor"
+    )
+
+
+class FallbackCounter:
+    """Counts the alignments that needed the lenient decoder (the strict pass found no right path)."""
+
+    def __init__(self):
+        from lang2sym.audio import sphinx
+
+        self.sphinx, self.original, self.calls = sphinx, sphinx.aligner, 0
+
+        def counting(strict: bool = True):
+            self.calls += not strict
+            return self.original(strict)
+
+        sphinx.aligner = counting
+
+    def take(self) -> int:
+        calls, self.calls = self.calls, 0
+        return calls
+
+
 # -- silent pauses -------------------------------------------------------------------------------------------
 def pause_set(n: int, folder: Path) -> list[tuple[Path, str, list[tuple[float, float]]]]:
     """n realizer texts with 1-2 SSML breaks of 0.2-1.2 s at random word boundaries, and their true pauses."""
@@ -314,12 +377,17 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         speed(symbolizer, folder, args.runs)
+        start_up(args.runs)
         cold_start(folder, args.runs)
+        first_pass(30, folder)
+        fallbacks = FallbackCounter()
         items = pause_set(args.pause_n, folder)
         for transcript, name in ((True, "alignment"), (False, "recognition")):
             print(f"silent pauses >= {MIN_PAUSE} s, {name} path, {len(items)} utterances (voice en):")
             for snr in (20, 10):
                 print("  " + pause_scores(symbolizer, items, snr, folder, transcript))
+                if transcript:
+                    print(f"    ({fallbacks.take()} of {len(items)} alignments needed the lenient fallback)")
         for voice in ("en-us", "en"):
             fillers = filler_items(args.filler_n, voice, folder)
             print(f"filled pauses, alignment path, {len(fillers)} utterances, voice {voice}:")
@@ -327,8 +395,12 @@ def main() -> None:
                 for snr in (20, 10):
                     label = "in the transcript" if written else "not in the transcript"
                     print(f"  filler {label:<21} {filler_scores(symbolizer, fillers, snr, written)}")
+                    print(
+                        f"    ({fallbacks.take()} of {len(fillers)} alignments needed the lenient fallback)"
+                    )
             for snr in (20, 10):
                 print(f"  transcripts at {snr} dB: {wrong_transcripts(symbolizer, fillers, snr)}")
+            fallbacks.take()
         audio_wer.run(args.dev_n, args.wer_n, args.lm_study, folder)
 
 

@@ -124,6 +124,54 @@ def wer(sets: dict[str, list], lm_lines: set[str]) -> None:
 
 
 # -- the LM and decoder study (dev sets only) ----------------------------------------------------------------
+#: Hand-written pronunciations of the LM words the dictionary lacks (a study row; not used by lang2sym).
+MISSING_WORDS = {"erm": "ER M", "ensuite": "AA N S W IY T", "gowning": "G AW N IH NG", "icu": "AY S IY Y UW"}
+MISSING_WORDS["newsagent"] = "N UW Z EY JH AH N T"
+_VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
+
+
+def non_rhotic(phones: str) -> str:
+    """A British (non-rhotic) variant: no /r/ after a vowel unless a vowel follows ("corridor" K AO R IH D
+    AO), ER as AH; after IH, EH, UH the /r/ becomes a schwa ("here" HH IH AH)."""
+    out: list[str] = []
+    said = phones.split()
+    for i, phone in enumerate(said):
+        vowel_next = i + 1 < len(said) and said[i + 1] in _VOWELS
+        if phone == "ER" and not vowel_next:
+            out.append("AH")
+        elif phone == "R" and out and out[-1] in _VOWELS and not vowel_next:
+            out += ["AH"] if out[-1] in ("IH", "EH", "UH") else []
+        else:
+            out.append(phone)
+    return " ".join(out)
+
+
+def british_variants(words: set[str]) -> dict[str, str]:
+    from lang2sym.audio.lexicon import pronunciations
+
+    variants = {}
+    for word in sorted(words):
+        said = list(pronunciations(word))
+        for phones in list(said):
+            variant = non_rhotic(phones)
+            if variant not in said:
+                said.append(variant)
+                variants[f"{word}({len(said)})"] = variant
+    return variants
+
+
+def trim(samples: np.ndarray, margin: float = 0.2) -> np.ndarray:
+    """``samples`` without leading and trailing quiet (the pause detector's threshold) beyond ``margin``."""
+    from lang2sym.audio.pauses import energy
+
+    level = energy(samples)
+    loud = np.flatnonzero(level.db > level.threshold)
+    if not len(loud):
+        return samples
+    start = max(0, int((level.time(loud[0]) - margin) * 16_000))
+    return samples[start : int((level.time(loud[-1]) + margin) * 16_000)]
+
+
 def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
     from pocketsphinx import Config, Decoder, LogMath, NGramModel
     from pocketsphinx.lm import ArpaBoLM
@@ -144,62 +192,47 @@ def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
         model.compute()
         return model.write
 
-    def lines(n: int, words) -> list[str]:
-        return [" ".join(words(realizer_sentence(s))) for s in range(n)]
+    def kneser_ney(n: int):
+        return KneserNey(" ".join(lm_words(realizer_sentence(s))).split() for s in range(n)).write_arpa
 
-    current = str(model_path())
-    vocab_dict = str(dictionary_for(model_path()))
-    old_text = "\n".join(lines(SENTENCES, normalize) + [" ".join(normalize(p)) for p in lexicon_phrases()])
-    new_lines = corpus().splitlines()
-    rows = [
+    now = {"lm": str(model_path()), "dict": str(dictionary_for(model_path()))}
+    old_text = [
+        " ".join(normalize(t)) for t in [*map(realizer_sentence, range(SENTENCES)), *lexicon_phrases()]
+    ]
+    new_text = corpus()
+    vocabulary = {w for line in new_text.splitlines() for w in line.split()}
+    lw = {"lw": 6.5, "fwdflatlw": 8.5, "bestpathlw": 9.5}
+    rows = [  # (name, decoder settings, words to add, trim the audio)
         (
-            "before: ArpaBoLM 0.5, spelled text, whole dictionary",
-            binary(arpabo(old_text, 0.5), "old"),
-            None,
+            "before: ArpaBoLM 0.5, spelled text",
+            {"lm": binary(arpabo("\n".join(old_text), 0.5), "old")},
             {},
+            0,
         ),
-        ("ArpaBoLM 0.5, LM text as decoded", binary(arpabo("\n".join(new_lines), 0.5), "a5"), None, {}),
-        ("ArpaBoLM 0.1", binary(arpabo("\n".join(new_lines), 0.1), "a1"), None, {}),
-        ("Kneser-Ney (now)", current, vocab_dict, {}),
-        (
-            "Kneser-Ney, 5,000 sentences",
-            binary(KneserNey(w.split() for w in lines(5000, lm_words)).write_arpa, "kn5"),
-            None,
-            {},
-        ),
-        (
-            "Kneser-Ney, 60,000 sentences",
-            binary(KneserNey(w.split() for w in lines(60000, lm_words)).write_arpa, "kn60"),
-            None,
-            {},
-        ),
-        (
-            "Kneser-Ney, language weights x 1.3",
-            current,
-            vocab_dict,
-            {"lw": 8.45, "fwdflatlw": 11.05, "bestpathlw": 12.35},
-        ),
-        (
-            "Kneser-Ney, language weights x 0.7",
-            current,
-            vocab_dict,
-            {"lw": 4.55, "fwdflatlw": 5.95, "bestpathlw": 6.65},
-        ),
-        ("Kneser-Ney, wip 0.2", current, vocab_dict, {"wip": 0.2}),
-        ("Kneser-Ney, silprob 0.1", current, vocab_dict, {"silprob": 0.1}),
-        (
-            "Kneser-Ney, beams 1e-60/1e-40",
-            current,
-            vocab_dict,
-            {"beam": 1e-60, "pbeam": 1e-60, "wbeam": 1e-40},
-        ),
-        ("Kneser-Ney, remove_noise", current, vocab_dict, {"remove_noise": True}),
+        ("ArpaBoLM 0.5, LM text as decoded", {"lm": binary(arpabo(new_text, 0.5), "a5")}, {}, 0),
+        ("ArpaBoLM 0.1", {"lm": binary(arpabo(new_text, 0.1), "a1")}, {}, 0),
+        ("Kneser-Ney (now)", now, {}, 0),
+        ("Kneser-Ney, 5,000 sentences", {"lm": binary(kneser_ney(5000), "kn5")}, {}, 0),
+        ("Kneser-Ney, 60,000 sentences", {"lm": binary(kneser_ney(60000), "kn60")}, {}, 0),
+        ("Kneser-Ney, language weights x 1.3", {**now, **{k: v * 1.3 for k, v in lw.items()}}, {}, 0),
+        ("Kneser-Ney, language weights x 0.7", {**now, **{k: v * 0.7 for k, v in lw.items()}}, {}, 0),
+        ("Kneser-Ney, wip 0.2", {**now, "wip": 0.2}, {}, 0),
+        ("Kneser-Ney, silprob 0.1", {**now, "silprob": 0.1}, {}, 0),
+        ("Kneser-Ney, beams 1e-60/1e-40", {**now, "beam": 1e-60, "pbeam": 1e-60, "wbeam": 1e-40}, {}, 0),
+        ("Kneser-Ney, remove_noise", {**now, "remove_noise": True}, {}, 0),
+        ("Kneser-Ney, leading/trailing quiet trimmed", now, {}, 1),
+        ("Kneser-Ney + the 5 missing words", now, MISSING_WORDS, 0),
+        ("Kneser-Ney + non-rhotic variants", now, british_variants(vocabulary), 0),
     ]
     print(f"LM and decoder study on the dev sets ({load()}):")
-    for name, lm, dictionary, settings in rows:
-        kwargs = {"dict": dictionary} if dictionary else {}
-        decoder = Decoder(lm=lm, dither=True, seed=1, loglevel="FATAL", **kwargs, **settings)
-        decode = lambda s, d=decoder: [w.word for w in sphinx.decode(d, s) or []]  # noqa: E731
+    for name, settings, words, trimmed in rows:
+        decoder = Decoder(dither=True, seed=1, loglevel="FATAL", **settings)
+        for k, (word, phones) in enumerate(words.items()):
+            decoder.add_word(word, phones, k == len(words) - 1)  # the last one rebuilds the search
+
+        def decode(samples, d=decoder, t=trimmed):
+            return [w.word for w in sphinx.decode(d, trim(samples) if t else samples) or []]
+
         for set_name, items in sets.items():
             show_wer(f"{name} | {set_name}", wer_of(decode, items, lm_lines))
 
