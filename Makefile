@@ -10,7 +10,7 @@ DEMO_STAMP := $(VENV)/.installed-demo
 DEMO_EXTRAS := audio
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
-.PHONY: demo test lint bench system-deps clean
+.PHONY: demo test lint bench sim-results system-deps clean
 
 $(VENV)/bin/python:
 	python3 -m venv $(VENV)
@@ -23,7 +23,7 @@ $(STAMP): pyproject.toml | $(VENV)/bin/python
 	# torch first, pinned: 2.13.0 is the CPU wheel on this machine's disk; unpinned, the sim extra's
 	# stable-baselines3 would pull a multi-GB CUDA build.
 	$(PIP) torch==2.13.0
-	$(PIP) -e ".[dev,plot,audio,sim]"
+	$(PIP) -e ".[dev,plot,audio,sim,dask]"
 	touch $@ $(DEMO_STAMP)
 
 # System packages the audio tests use (espeak-ng speaks test WAVs, sox converts them; the asterisk prompts
@@ -52,6 +52,10 @@ test: $(STAMP) system-deps lint
 bench: $(STAMP)
 	$(PY) benchmarks/symbolize.py
 	$(PY) benchmarks/audio.py
+
+# TrustNav: train PPO per profile, mode and seed, evaluate against the baselines -> docs/results.md (~20 min)
+sim-results: $(STAMP)
+	$(PY) benchmarks/sim_results.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info demo.jsonl
