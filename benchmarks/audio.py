@@ -26,7 +26,6 @@ import argparse
 import datetime
 import html
 import os
-import platform
 import random
 import resource
 import shutil
@@ -44,6 +43,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import audio_wer  # noqa: E402
 from audio_helpers import espeak, silences, trimmed, with_noise  # noqa: E402
 from audio_wer import load  # noqa: E402
+from machine import machine  # noqa: E402
 
 from lang2sym import Symbolizer  # noqa: E402
 from lang2sym.audio import AudioRequest  # noqa: E402
@@ -67,18 +67,6 @@ WER_VOICES = ("en-us", "en")
 
 def speak(ssml: str, path: Path, voice: str = "en") -> tuple[np.ndarray, int]:
     return sf.read(espeak(ssml, path, voice), dtype="float32")
-
-
-def machine() -> str:
-    cpu = next(
-        (
-            line.split(":", 1)[1].strip()
-            for line in Path("/proc/cpuinfo").read_text().splitlines()
-            if line.startswith("model name")
-        ),
-        platform.processor(),
-    )
-    return f"{cpu}, {len(os.sched_getaffinity(0))} cores, {platform.system()} {platform.release()}"
 
 
 def timed(call, runs: int) -> tuple[float, float]:
