@@ -10,7 +10,14 @@ DEMO_STAMP := $(VENV)/.installed-demo
 DEMO_EXTRAS := audio
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
-.PHONY: demo test lint bench system-deps clean
+# The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only) and runs the
+# component, golden and API tests. spaCy 3.7's thinc 8.2 is built against numpy 1, and its CLI imports click,
+# which newer typer no longer installs: hence numpy<2, pandas<3 (pandas 3 needs numpy 2) and click.
+SPACY_LOWEST := 3.7.5
+LOW    := .venv-spacy-lowest
+LOW_TESTS := tests/test_components.py tests/test_spacy_native.py tests/test_golden.py tests/test_rule_scope.py tests/test_api.py
+
+.PHONY: demo test test-spacy-lowest lint bench system-deps clean
 
 $(VENV)/bin/python:
 	python3 -m venv $(VENV)
@@ -48,10 +55,21 @@ lint: $(STAMP)
 test: $(STAMP) system-deps lint
 	$(VENV)/bin/lang2sym dataset validate
 	$(PY) -m pytest
+	$(MAKE) --no-print-directory test-spacy-lowest
+
+$(LOW)/.installed: pyproject.toml
+	python3 -m venv $(LOW)
+	$(LOW)/bin/python -m pip install --quiet --disable-pip-version-check "spacy==$(SPACY_LOWEST)" "numpy<2" \
+	  "pandas<3" click pytest hypothesis -e .
+	touch $@
+
+test-spacy-lowest: $(LOW)/.installed
+	$(LOW)/bin/python -c "import spacy; assert spacy.__version__ == '$(SPACY_LOWEST)', spacy.__version__"
+	$(LOW)/bin/python -m pytest -q -p no:cacheprovider $(LOW_TESTS)
 
 bench: $(STAMP)
 	$(PY) benchmarks/symbolize.py
 	$(PY) benchmarks/audio.py
 
 clean:
-	rm -rf $(VENV) build *.egg-info demo.jsonl
+	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl

@@ -9,9 +9,10 @@ shared by the lang2sym components of a pipeline (:mod:`lang2sym.rule_store`): th
 ``initialize(rules=...)``, ``add_rules``, ``remove_rule`` or ``use_rules`` say otherwise, saved once by
 ``nlp.to_disk``. The affect values travel through the config whole, as ``trust = {"@misc":
 "lang2sym.TrustConfig.v1", ...}``.
+
+No ``from __future__ import annotations`` here: spaCy 3.7 reads the factories' annotations as objects.
 """
 
-from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path

@@ -1,0 +1,189 @@
+"""The components as spaCy citizens: entry points, a saved pipeline loaded by a process that never imports
+lang2sym, rules as component data written once, TrustConfig through the config, cues and phrases as
+``doc.spans`` that displaCy shows and spaCy's scorer scores."""
+
+import json
+import subprocess
+import sys
+from importlib.metadata import entry_points
+
+import pytest
+import spacy
+from golden_outputs import CORPORA, EVAL, golden_record, load, own_inputs
+from spacy import displacy
+from spacy.training import Example
+
+import lang2sym.components  # noqa: F401  (registers the factories)
+from lang2sym import RuleSet, Symbolizer, TrustConfig
+from lang2sym.components import PIPE_NAMES
+from lang2sym.pipeline import build_pipeline
+
+# What the fresh process runs: spaCy only (lang2sym arrives through the entry points of the saved config).
+LOAD_AND_SYMBOLIZE = """
+import json, sys
+import spacy
+nlp = spacy.load(sys.argv[1])
+texts = json.load(open(sys.argv[2], encoding="utf-8"))
+with open(sys.argv[3], "w", encoding="utf-8") as out:
+    for doc in nlp.pipe(texts):
+        out.write(json.dumps(doc._.l2s_guidance.to_dict(), ensure_ascii=False) + "\\n")
+print(",".join(nlp.pipe_names))
+"""
+
+
+def test_every_factory_tokenizer_and_trust_config_has_an_entry_point():
+    groups = {
+        group: {ep.name: ep.value for ep in entry_points(group=group)} for group in ("spacy_factories",)
+    }
+    assert set(PIPE_NAMES) <= set(groups["spacy_factories"])
+    assert entry_points(group="spacy_tokenizers", name="lang2sym.Tokenizer.v1")
+    assert entry_points(group="spacy_misc", name="lang2sym.TrustConfig.v1")
+
+
+def test_a_saved_pipeline_loads_in_a_fresh_process_with_the_golden_results(tmp_path):
+    """``nlp.to_disk(d)``, then ``spacy.load(d)`` in a process whose code imports only spaCy: the output of
+    every golden input (dataset, examples and the corpora present) is the recorded one."""
+    nlp = Symbolizer().nlp
+    nlp.to_disk(tmp_path / "pipe")
+    items = list(own_inputs())
+    for name in CORPORA:
+        if (EVAL / name).is_file():
+            from golden_outputs import corpus_inputs
+
+            items.extend(corpus_inputs(name))
+    (tmp_path / "texts.json").write_text(json.dumps([text for _, _, text in items]), encoding="utf-8")
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            LOAD_AND_SYMBOLIZE,
+            tmp_path / "pipe",
+            tmp_path / "texts.json",
+            tmp_path / "out",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert done.stdout.strip() == ",".join(PIPE_NAMES)
+    outputs = [json.loads(line) for line in (tmp_path / "out").read_text(encoding="utf-8").splitlines()]
+    golden = {(rec["set"], rec["id"]): rec for rec in load()}
+    records = [golden_record(kind, ident, out) for (kind, ident, _), out in zip(items, outputs, strict=True)]
+    changed = [rec["id"] for rec in records if rec != golden[rec["set"], rec["id"]]]
+    assert len(records) == len(items) and changed == []
+
+
+def test_the_saved_folder_holds_the_rules_once_and_no_path(tmp_path, nlp):
+    nlp.to_disk(tmp_path / "pipe")
+    files = sorted(p.relative_to(tmp_path / "pipe").as_posix() for p in (tmp_path / "pipe").rglob("rules.*"))
+    assert files == [
+        "lang2sym_hesitation/rules.jsonl",
+        "lang2sym_repair/rules.json",
+        "lang2sym_symbolizer/rules.json",
+        "lang2sym_uncertainty/rules.json",
+    ]
+    assert len((tmp_path / "pipe" / "lang2sym_hesitation" / "rules.jsonl").read_text().splitlines()) == len(
+        RuleSet.default()
+    )
+    config = (tmp_path / "pipe" / "config.cfg").read_text()
+    assert "rules" not in config and str(tmp_path) not in config
+    assert '@misc = "lang2sym.TrustConfig.v1"' in config  # the affect values travel whole
+
+
+def test_custom_rules_and_affects_travel_with_the_saved_pipeline(tmp_path):
+    rules = RuleSet.default()
+    rules.add({"id": "unc.reckon_so", "category": "uncertainty", "words": ["reckon so"]})
+    nlp = build_pipeline(TrustConfig(a_unc=0.25), rules)
+    nlp.to_disk(tmp_path / "pipe")
+    again = spacy.load(tmp_path / "pipe")
+    assert again("turn left, reckon so")._.l2s_guidance.confidences == [0.25]
+    assert spacy.blank("en")("x") is not None  # another pipeline keeps the shipped rules
+    assert Symbolizer()("turn left, reckon so").confidences == [1.0]
+
+
+def test_bytes_round_trip():
+    rules = RuleSet.default()
+    rules.remove("unc.probably")
+    nlp = build_pipeline(rules=rules)
+    again = spacy.blank("en", config=lang2sym.tokenizer.CONFIG)
+    for name in PIPE_NAMES:
+        again.add_pipe(name)
+    again.from_bytes(nlp.to_bytes())
+    assert again("probably go left")._.l2s_guidance.confidences == [1.0]
+    assert nlp.get_pipe("lang2sym_repair").to_bytes() == b""  # the rules are in the first component's bytes
+
+
+def test_rules_are_component_data_shared_by_the_pipeline():
+    nlp = build_pipeline()
+    assert nlp("probably go left")._.l2s_guidance.confidences == [0.5]
+    symbolizer = nlp.get_pipe("lang2sym_symbolizer")
+    symbolizer.remove_rule("unc.probably")
+    assert nlp("probably go left")._.l2s_guidance.confidences == [1.0]
+    nlp.get_pipe("lang2sym_repair").add_rules(
+        [{"id": "unc.probably", "category": "uncertainty", "words": ["x"]}]
+    )
+    assert all(nlp.get_pipe(name).rules is symbolizer.rules for name in PIPE_NAMES)  # one rule set
+    nlp.initialize()
+    assert nlp("probably go left")._.l2s_guidance.confidences == [1.0]  # initialize without rules keeps them
+    nlp.get_pipe("lang2sym_uncertainty").initialize(rules=RuleSet.default())
+    assert nlp("probably go left")._.l2s_guidance.confidences == [0.5]
+
+
+def test_initialize_takes_rule_dicts():
+    nlp = spacy.blank("en")
+    for name in PIPE_NAMES:
+        nlp.add_pipe(name)
+    dicts = [r.to_dict() for r in RuleSet.default() if r.id != "hes.um"]
+    nlp.initialize()
+    nlp.get_pipe("lang2sym_hesitation").initialize(rules=dicts)
+    assert nlp("um go left")._.l2s_guidance.confidences == [1.0]
+
+
+# -- doc.spans -------------------------------------------------------------------------------------
+TEXT = "Take a right uhh I mean take a left and go straight, I think"
+
+
+def test_cues_and_phrases_are_span_groups(nlp):
+    doc = nlp(TEXT)
+    cues = [(s.text, s.label_, s.id_) for s in doc.spans["lang2sym_cues"]]
+    assert cues == [
+        ("Take a right", "repair", "et.i_mean"),
+        ("uhh", "hesitation", "hes.uh"),
+        ("I think", "uncertainty", "unc.i_think"),
+    ]
+    phrases = [(s.text, s.label_, s.id_) for s in doc.spans["lang2sym_phrases"]]
+    assert phrases == [("take a left", "L", "sym.turn"), ("go straight", "U", "sym.straight")]
+    g = doc._.l2s_guidance
+    assert [(s.start_char, s.end_char) for s in doc.spans["lang2sym_cues"]] == [
+        (c.start, c.end) for c in g.cues
+    ]
+
+
+def test_span_keys_are_configurable_and_can_be_off():
+    nlp = spacy.blank("en")
+    nlp.add_pipe("lang2sym_hesitation")
+    nlp.add_pipe("lang2sym_symbolizer", config={"cues_key": "mine", "phrases_key": None})
+    doc = nlp("um go left")
+    assert [s.label_ for s in doc.spans["mine"]] == ["hesitation"] and "lang2sym_phrases" not in doc.spans
+
+
+@pytest.mark.parametrize("key", ["lang2sym_cues", "lang2sym_phrases"])
+def test_displacy_shows_the_spans(nlp, key):
+    html = displacy.render(nlp(TEXT), style="span", options={"spans_key": key})
+    labels = {"lang2sym_cues": ["repair", "hesitation", "uncertainty"], "lang2sym_phrases": ["L", "U"]}[key]
+    assert all(label.upper() in html.upper() for label in labels)
+    assert "uhh" in html and "straight" in html
+
+
+def test_spacys_scorer_scores_the_spans(nlp):
+    doc = nlp(TEXT)
+    gold = [(s.start_char, s.end_char, s.label_) for s in doc.spans["lang2sym_cues"]]
+    perfect = Example.from_dict(nlp.make_doc(TEXT), {"spans": {"lang2sym_cues": gold}})
+    scores = nlp.evaluate([perfect])
+    assert scores["spans_lang2sym_cues_f"] == 1.0
+    wrong = gold[:2] + [(gold[2][0], gold[2][1], "hesitation")]  # the hedge labelled as a hesitation
+    half = Example.from_dict(nlp.make_doc(TEXT), {"spans": {"lang2sym_cues": wrong}})
+    scores = nlp.evaluate([half])
+    assert scores["spans_lang2sym_cues_p"] == pytest.approx(2 / 3) and scores[
+        "spans_lang2sym_cues_r"
+    ] == pytest.approx(2 / 3)
