@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 import sys
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -59,6 +60,15 @@ def symbolize_command(
         list[str] | None,
         typer.Option("--remove-rule", metavar="ID", help="Drop the rule with this id (repeatable)."),
     ] = None,
+    n_process: Annotated[
+        int,
+        typer.Option(
+            "--n-process",
+            min=1,
+            help="Worker processes for --input (each starts its own pipeline, about a second; the output "
+            "is the same and in the same order).",
+        ),
+    ] = 1,
 ) -> None:
     """Turn guidance into direction symbols, per-symbol confidence, tau_h and the cues behind them.
 
@@ -75,6 +85,8 @@ def symbolize_command(
         fail("--format table is for one TEXT; with --input the output is JSON Lines (--format json)")
     if text is not None and input_fmt is not None:
         fail("--input-format is for --input FILE, not for one TEXT")
+    if text is not None and n_process > 1:
+        fail("--n-process is for --input FILE, not for one TEXT")
     symbolizer = _symbolizer(a_hes, a_rep, a_unc, rule_set(rules, add_rules or [], remove_rule or []))
     if text is not None:
         to_terminal = output in (None, "-") and sys.stdout.isatty()
@@ -87,8 +99,9 @@ def symbolize_command(
         fail(str(exc))
     try:
         with source, output_stream(output) as out, progress(source.lines, "symbolizing") as advance:
-            chunks = symbolize_chunks(symbolizer, read_records(source.stream, fmt_in, input))
-            n, bad = write_chunks(chunks, out, advance)
+            with symbolizer.workers(n_process) if n_process > 1 else nullcontext(symbolizer) as runner:
+                chunks = symbolize_chunks(runner, read_records(source.stream, fmt_in, input))
+                n, bad = write_chunks(chunks, out, advance)
     except InputError as exc:  # the input changed after it was checked
         fail(f"{exc} ({'the output above is incomplete' if output in (None, '-') else 'no output written'})")
     summary(n, bad)

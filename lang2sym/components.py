@@ -13,7 +13,6 @@ shared by the lang2sym components of a pipeline (:mod:`lang2sym.rule_store`): th
 No ``from __future__ import annotations`` here: spaCy 3.7 reads the factories' annotations as objects.
 """
 
-
 from collections.abc import Iterable
 from pathlib import Path
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager
 from functools import lru_cache
 from itertools import islice
 from pathlib import Path
@@ -78,22 +79,22 @@ class Symbolizer:
         return self._guidance(self.nlp(check_text(text)))
 
     def pipe(self, texts: Iterable[str], batch_size: int = 256, n_process: int = 1) -> Iterator[Guidance]:
-        """Symbolize many texts, in order. ``n_process > 1`` spreads batches over worker processes."""
+        """Symbolize many texts, in order. ``n_process > 1`` spreads batches over worker processes, each
+        with a pipeline of this config and these rules (a RuleSet is sent to them whole)."""
         if n_process <= 1:
             yield from map(self._guidance, self.nlp.pipe(map(check_text, texts), batch_size=batch_size))
             return
-        if not isinstance(self.rules, str | Path | None):
-            raise ValueError(
-                "n_process > 1 needs rules given as a path (a RuleSet object is not sent to workers)"
-            )
+        with self.workers(n_process) as pool:
+            yield from pool.pipe(texts, batch_size)
+
+    @contextmanager
+    def workers(self, n_process: int) -> Iterator[WorkerPool]:
+        """``with symbolizer.workers(4) as pool``: ``pool.pipe(texts)`` spreads batches over 4 processes
+        that start once for all the calls (each builds the pipeline: about a second)."""
         with ProcessPoolExecutor(
             n_process, initializer=_init_worker, initargs=(self.config, self.rules)
         ) as pool:
-            iterator = iter(texts)
-            while chunk := [check_text(t) for t in islice(iterator, batch_size * n_process)]:
-                parts = [chunk[i : i + batch_size] for i in range(0, len(chunk), batch_size)]
-                for results in pool.map(_work, parts):
-                    yield from results
+            yield WorkerPool(self, pool, n_process)
 
     def analyze_audio_many(self, requests: Iterable, errors: str = "raise") -> Iterator:
         """Analyse recordings in order with this symbolizer's config (affects and ``min_pause_s``).
@@ -107,10 +108,29 @@ class Symbolizer:
         return analyze_many(self, requests, errors)
 
 
+class WorkerPool:
+    """A :class:`Symbolizer`'s worker processes (see :meth:`Symbolizer.workers`): ``pipe`` over them, one
+    text (``__call__``) in this process, with the same result."""
+
+    def __init__(self, symbolizer: Symbolizer, executor: ProcessPoolExecutor, n_process: int):
+        self.symbolizer, self._executor, self.n_process = symbolizer, executor, n_process
+
+    def __call__(self, text: str) -> Guidance:
+        return self.symbolizer(text)
+
+    def pipe(self, texts: Iterable[str], batch_size: int = 256) -> Iterator[Guidance]:
+        """The texts' Guidance in order, ``batch_size`` texts a task, ``n_process`` tasks at a time."""
+        iterator = iter(texts)
+        while chunk := [check_text(t) for t in islice(iterator, batch_size * self.n_process)]:
+            parts = [chunk[i : i + batch_size] for i in range(0, len(chunk), batch_size)]
+            for results in self._executor.map(_work, parts):
+                yield from results
+
+
 _worker: Symbolizer | None = None
 
 
-def _init_worker(config: TrustConfig, rules: str | Path | None) -> None:
+def _init_worker(config: TrustConfig, rules: RuleSet | str | Path | None) -> None:
     global _worker
     _worker = Symbolizer(config, rules)
 

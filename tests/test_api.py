@@ -83,3 +83,14 @@ def test_spacy_is_imported_without_torch():
     code = "import sys; from lang2sym import symbolize; symbolize('go left'); print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out == "False\n"
+
+
+def test_pipe_over_processes_sends_a_rule_set_to_the_workers():
+    from lang2sym import RuleSet, Symbolizer
+
+    rules = RuleSet.default()
+    rules.remove("unc.probably")
+    symbolizer = Symbolizer(rules=rules)
+    texts = ["probably go left", "um go right"] * 10
+    assert list(symbolizer.pipe(texts, batch_size=4, n_process=2)) == [symbolizer(t) for t in texts]
+    assert symbolizer("probably go left").confidences == [1.0]

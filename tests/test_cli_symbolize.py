@@ -195,3 +195,15 @@ def test_existing_output_keeps_its_mode(tmp_path):
     assert run("--input", str(src), "--output", str(out)).exit_code == 0
     assert out.stat().st_mode & 0o777 == 0o640
     assert records(out.read_text())[0]["symbols"] == ["L"]
+
+
+def test_n_process_gives_the_same_records_in_the_same_order(tmp_path):
+    src = tmp_path / "in.txt"
+    lines = ["turn left", "um go straight, then right", "", "take the second left, no, the third"] * 40
+    src.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    one, two = tmp_path / "one.jsonl", tmp_path / "two.jsonl"
+    assert run("--input", str(src), "--output", str(one)).exit_code == 0
+    result = run("--input", str(src), "--output", str(two), "--n-process", "2")
+    assert result.exit_code == 0, result.output
+    assert records(two.read_text()) == records(one.read_text()) and len(records(one.read_text())) == len(lines)
+    assert run("go left", "--n-process", "2").exit_code == 2  # one TEXT: nothing to spread
