@@ -17,7 +17,7 @@ SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
 LOW_TESTS := tests/test_components.py tests/test_spacy_native.py tests/test_golden.py tests/test_rule_scope.py tests/test_api.py
 
-.PHONY: demo test test-spacy-lowest lint bench system-deps clean
+.PHONY: demo test test-spacy-lowest lint bench sim-results system-deps clean
 
 $(VENV)/bin/python:
 	python3 -m venv $(VENV)
@@ -30,7 +30,7 @@ $(STAMP): pyproject.toml | $(VENV)/bin/python
 	# torch first, pinned: 2.13.0 is the CPU wheel on this machine's disk; unpinned, the sim extra's
 	# stable-baselines3 would pull a multi-GB CUDA build.
 	$(PIP) torch==2.13.0
-	$(PIP) -e ".[dev,plot,audio,sim]"
+	$(PIP) -e ".[dev,plot,audio,sim,dask]"
 	touch $@ $(DEMO_STAMP)
 
 # System packages the audio tests use (espeak-ng speaks test WAVs, sox converts them; the asterisk prompts
@@ -70,6 +70,10 @@ test-spacy-lowest: $(LOW)/.installed
 bench: $(STAMP)
 	$(PY) benchmarks/symbolize.py
 	$(PY) benchmarks/audio.py
+
+# TrustNav: train PPO per profile, mode and seed, evaluate against the baselines -> docs/results.md (~20 min)
+sim-results: $(STAMP)
+	$(PY) benchmarks/sim_results.py
 
 clean:
 	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl
