@@ -205,5 +205,6 @@ def test_n_process_gives_the_same_records_in_the_same_order(tmp_path):
     assert run("--input", str(src), "--output", str(one)).exit_code == 0
     result = run("--input", str(src), "--output", str(two), "--n-process", "2")
     assert result.exit_code == 0, result.output
-    assert records(two.read_text()) == records(one.read_text()) and len(records(one.read_text())) == len(lines)
+    expected = records(one.read_text())
+    assert records(two.read_text()) == expected and len(expected) == len(lines)
     assert run("go left", "--n-process", "2").exit_code == 2  # one TEXT: nothing to spread
