@@ -22,6 +22,7 @@ spaCy keys that slot another way, they fall back to ``doc._``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from types import SimpleNamespace
 from typing import Any
@@ -80,7 +81,8 @@ def _slot(name: str) -> tuple:
 def _fast_access() -> bool:
     """Whether ``doc._.name`` lives at ``doc.user_data[_slot(name)]`` in this spaCy (true from 2.0 to 3.8)."""
     try:
-        return Underscore._get_key(SimpleNamespace(_start=None, _end=None), "x") == _slot("x")
+        probe: Any = SimpleNamespace(_start=None, _end=None)
+        return Underscore._get_key(probe, "x") == _slot("x")
     except Exception:  # another spaCy: go through doc._
         return False
 
@@ -91,14 +93,16 @@ _FAST = _fast_access()
 def get(doc: Doc, name: str) -> Any:
     """``doc._.<name>`` (None when unset)."""
     if _FAST:
-        return doc.user_data.get(_slot(name))
+        data: dict[Any, Any] = doc.user_data
+        return data.get(_slot(name))
     return doc._.get(name)
 
 
 def put(doc: Doc, name: str, value: Any) -> None:
     """``doc._.<name> = value``."""
     if _FAST:
-        doc.user_data[_slot(name)] = value
+        data: dict[Any, Any] = doc.user_data
+        data[_slot(name)] = value
     else:
         doc._.set(name, value)
 
@@ -110,11 +114,15 @@ def register() -> None:
             Doc.set_extension(name, default=None)
     for old, new in ALIASES.items():
         if not Doc.has_extension(old):
-            Doc.set_extension(
-                old,
-                getter=lambda doc, new=new: get(doc, new),
-                setter=lambda doc, v, new=new: put(doc, new, v),
-            )
+            Doc.set_extension(old, getter=_reader(new), setter=_writer(new))
+
+
+def _reader(name: str) -> Callable[[Doc], Any]:
+    return lambda doc: get(doc, name)
+
+
+def _writer(name: str) -> Callable[[Doc, Any], None]:
+    return lambda doc, value: put(doc, name, value)
 
 
 register()

@@ -125,7 +125,7 @@ class Lexicon:
         word = norm(text)
         mask = self._single.get(word, 0)
         for category, rules in self._regexes.items():
-            if any(rule.pattern.match(word) for rule in rules):
+            if any(rule.pattern is not None and rule.pattern.match(word) for rule in rules):
                 mask |= BIT[category]
         for flag, on in (
             (PUNCT, punct),
@@ -178,8 +178,8 @@ class Lexicon:
             return Match(best, i, i + best_size)
         if self._regex_categories.isdisjoint(categories):
             return None
-        rule = self._regex_rule(words[i], categories)
-        return Match(rule, i, i + 1) if rule is not None else None
+        regex_rule = self._regex_rule(words[i], categories)
+        return Match(regex_rule, i, i + 1) if regex_rule is not None else None
 
     def _regex_rule(self, word: str, categories: Sequence[str]) -> Rule | None:
         """The first one-token regex rule of ``categories`` matching ``word`` (memoised: words repeat)."""
@@ -187,7 +187,13 @@ class Lexicon:
         if key in self._regex_cache:
             return self._regex_cache[key]
         found = next(
-            (rule for c in categories for rule in self._regexes.get(c, ()) if rule.pattern.match(word)), None
+            (
+                rule
+                for c in categories
+                for rule in self._regexes.get(c, ())
+                if rule.pattern is not None and rule.pattern.match(word)
+            ),
+            None,
         )
         if len(self._regex_cache) < MAX_MEMO:
             self._regex_cache[key] = found
@@ -204,7 +210,7 @@ class Lexicon:
             self._value_cache[key] = value
         return self._value_cache[key]
 
-    def value(self, words: Sequence[str], i: int, category: str) -> tuple[object, int] | None:
+    def value(self, words: list[str], i: int, category: str) -> tuple[object, int] | None:
         """``(rule value, match length)`` of a ``category`` phrase at ``words[i]``, if any."""
         found = self.match(words, i, category)
         return (found.rule.value, found.end - found.start) if found else None
@@ -217,5 +223,5 @@ class Lexicon:
             (rule, m)
             for rule in self.text_regexes
             if rule.category == category
-            for m in rule.pattern.finditer(text)
+            for m in (rule.pattern.finditer(text) if rule.pattern is not None else ())
         ]

@@ -19,7 +19,7 @@ from bisect import bisect_right
 
 from ..categories import Scope
 from ..features import last_before
-from ..lexicon import BIT
+from ..lexicon import BIT, CAPITAL, WH
 from .base import RawRepair
 from .repair_context import TERM_SCOPE, RepairContext
 
@@ -49,13 +49,17 @@ class _TermSearch:
         self._last_wh: list[int] | None = None
 
     def candidates(self) -> list[int]:
-        """Word positions where a repair may start its interregnum: an editing term's first word, or a word
-        right after a filler. Every other position is passed over by :meth:`find` at once."""
-        masks, heads, ids = self.ctx.masks, self.ctx.f.heads, self.word_ids
+        """Word positions where a repair may start its interregnum: an editing term's first word, or, right
+        after a filler, a wh-word (a question begun again), a name or a number (a substitution). Every other
+        position is passed over by :meth:`find` at once."""
+        ctx, ids = self.ctx, self.word_ids
+        masks, heads = ctx.masks, ctx.f.heads
         out = {k for k, i in enumerate(ids) if (masks[i] | heads[i]) & EDITING_TERM}
-        for filler in self.ctx.fillers:
+        for filler in ctx.fillers:
             k = bisect_right(ids, filler)
-            if 0 < k < len(ids):
+            if 0 < k < len(ids) and (
+                masks[ids[k]] & (WH | CAPITAL) or ctx.word_class(self.words[k]) == "number"
+            ):
                 out.add(k)
         return sorted(out)
 

@@ -90,11 +90,11 @@ class Assembler:
             cues.sort(key=lambda c: f.chars(c[1], c[2]))
             for kind, a, b, rule, phrase_ids, pause_s, repair, inter in cues:
                 first, last = f.chars(a, b)
-                symbols = tuple(sorted({s for k in phrase_ids for s in offsets[k]}))
-                cue = Cue(kind, text[first:last], first, last, rule, symbols, repair, inter, pause_s)
+                changed = tuple(sorted({s for k in phrase_ids for s in offsets[k]}))
+                cue = Cue(kind, text[first:last], first, last, rule, changed, repair, inter, pause_s)
                 cue_objs.append(cue)
                 cue_tokens.append((a, b))
-        symbols = []
+        symbols: list[Symbol] = []
         if cue_objs:
             per_symbol: list[list[int]] = [[] for phrase in phrases for _ in phrase.symbols]
             for k, cue in enumerate(cue_objs):

@@ -133,7 +133,7 @@ def _elaborates(out: list[Segment], j: int, s: Segment) -> bool:
 
 
 def _merge_pair(a: Segment, b: Segment) -> Segment | None:
-    span = {"first": min(a.first, b.first), "last": max(a.last, b.last)}
+    first, last = min(a.first, b.first), max(a.last, b.last)
     if a.kind in STRAIGHT_KINDS and b.kind in STRAIGHT_KINDS:
         # U* wins; a count replaces the phrase's single U; two plain U are one.
         if "end" in (a.kind, b.kind):
@@ -142,14 +142,18 @@ def _merge_pair(a: Segment, b: Segment) -> Segment | None:
             keep = a if a.kind == "count" else b
         else:
             keep = a
-        return replace(keep, **span)
+        return replace(keep, first=first, last=last)
     if a.kind == "straight" and b.kind == "location" and b.symbols != ["U*"]:
-        return replace(b, **span)  # "go straight to the second intersection"
+        return replace(b, first=first, last=last)  # "go straight to the second intersection"
     if a.kind in ("turn", "ordinal_turn") and b.kind == "location":
         # "turn left at the end" / "turn left at the second intersection": the place comes first
-        return replace(a, kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, **span)
+        return replace(
+            a, kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, first=first, last=last
+        )
     if a.kind == "location" and b.kind == "turn":
-        return replace(b, kind="located_turn", symbols=a.symbols + b.symbols, rule=a.rule, **span)
+        return replace(
+            b, kind="located_turn", symbols=a.symbols + b.symbols, rule=a.rule, first=first, last=last
+        )
     return None
 
 

@@ -220,7 +220,7 @@ def modifier(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
                 return None
             if not (found.end < len(w) and sc.m[found.end] & CLAUSE_SUBJECT):
                 return None
-        value = int(found.rule.value) if kind == "repeat" else 0
+        value = int(found.rule.value or 0) if kind == "repeat" else 0
         return sc.seg(kind, p, found.end, [], f"sym.{kind}", value=value), found.end
     found = sc.at(p, AGAIN, "again")
     if found is not None:  # "left again": part of the phrase before it, if any
