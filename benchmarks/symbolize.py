@@ -117,6 +117,26 @@ def measure(run, texts: list[str]) -> tuple[float, float]:
     return count / (time.perf_counter() - wall), count / (time.process_time() - cpu)
 
 
+def component_shares(symbolizer, texts: list[str], rounds: int = 3) -> dict[str, float]:
+    """CPU microseconds per text of each stage of ``symbolizer.nlp`` (the tokenizer, then each component; the
+    last one builds the Guidance), each the best of ``rounds`` passes over the same Docs."""
+    nlp = symbolizer.nlp
+    best: dict[str, float] = {}
+
+    def clock(name: str, work):
+        start = time.process_time()
+        out = work()
+        spent = (time.process_time() - start) * 1e6 / len(texts)
+        best[name] = min(best.get(name, spent), spent)
+        return out
+
+    for _ in range(rounds):
+        docs = clock("tokenizer", lambda: [nlp.make_doc(t) for t in texts])
+        for name, component in nlp.pipeline:
+            docs = clock(name, lambda c=component, d=docs: [c(doc) for doc in d])
+    return best
+
+
 def child_times(cmd: list[str]) -> tuple[float, float]:
     """(wall seconds, CPU seconds) of one run of ``cmd``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -180,6 +200,12 @@ def main() -> None:
         two = measure(lambda t: symbolizer.pipe(t, batch_size=256, n_process=2), texts)
         one = statistics.median(r[0] for r in results[ours])
         print(f"  Symbolizer.pipe, n_process=2: {two[0]:.0f} texts/s wall ({two[0] / one:.2f}x one process)")
+
+    shares = component_shares(symbolizer, texts[: min(len(texts), 5000)])
+    total = sum(shares.values())
+    print(f"where a text's CPU time goes (best of 3 passes, {total:.0f} us a text in all)")
+    for name, us in shares.items():
+        print(f"  {name:<24} {us:7.1f} us  {100 * us / total:5.1f}%")
 
     exe = shutil.which("lang2sym") or str(Path(sys.executable).with_name("lang2sym"))
     commands = {
