@@ -1,0 +1,84 @@
+"""The lexicon categories the direction grammar reads, as mask bits (see :mod:`lang2sym.lexicon`)."""
+
+from __future__ import annotations
+
+from ..lexicon import BIT, Lexicon
+
+DIRECTION = BIT["direction"]
+STRAIGHT = BIT["straight"]
+MOTION_VERB = BIT["motion_verb"]
+TURN_VERB = BIT["turn_verb"]
+ALONG_PREP = BIT["along_prep"]
+PATH_NOUN = BIT["path_noun"]
+ORDINAL = BIT["ordinal"]
+NUMBER = BIT["number"]
+COUNT_NOUN = BIT["count_noun"]
+COUNT_PREP = BIT["count_prep"]
+END = BIT["end"]
+TURN_AROUND = BIT["turn_around"]
+REPEAT = BIT["repeat"]
+AGAIN = BIT["again"]
+NEGATION = BIT["negation"]
+BEFORE = BIT["before"]
+AFTER = BIT["after"]
+BOUNDARY = BIT["boundary"]
+LANDMARK_PREP = BIT["landmark_prep"]
+SIDE_NOUN = BIT["side_noun"]
+RIGHT_ADVERB_NEXT = BIT["right_adverb_next"]
+TURN_NOUN = BIT["turn_noun"]
+TURN_ADJECTIVE = BIT["turn_adjective"]
+RIGHT_ADVERB_ALWAYS = BIT["right_adverb_always"]
+RIGHT_ADJECTIVE_NEXT = BIT["right_adjective_next"]
+CLAUSE_SUBJECT = BIT["clause_subject"]
+DISTANCE_UNIT = BIT["distance_unit"]
+DISTANCE_VAGUE = BIT["distance_vague"]
+APPROX = BIT["approx"]
+VERB_SUBJECT = BIT["verb_subject"]
+PLACE_PREP = BIT["place_prep"]
+DETERMINER = BIT["determiner"]
+COPULA = BIT["copula"]
+SCOPE_END = BIT["scope_end"]
+DISCOURSE_MARKER = BIT["discourse_marker"]
+MISHEARD_DETERMINER = BIT["misheard_determiner"]
+SIDE_TAIL = BIT["side_tail"]
+
+
+class GrammarWords:
+    """The one-word categories the grammar reads, as sets of normalised words, from one lexicon."""
+
+    def __init__(self, lexicon: Lexicon):
+        words = lexicon.words
+        self.transparent_punct = words("transparent_punct")
+        self.path_of = words("path_of")
+        self.to_place = words("to_place")
+        self.count_determiner = words("count_determiner")
+        self.indefinite_article = words("indefinite_article")
+        self.count_more = words("count_more")
+        self.turn_word = words("turn_word")
+        self.one = words("one")
+        self.side_prep = words("side_prep")
+        self.side_intensifier = words("side_intensifier")
+        self.hand_tail_start = words("hand_tail_start")
+        self.joining_hyphen = words("joining_hyphen")
+        self.ordinal_determiner = words("ordinal_determiner")
+        self.ordinal_turn_tail = words("ordinal_turn_tail")
+        self.ordinal_side_prep = words("ordinal_side_prep")
+        self.article = words("article")
+        self.turn_tail = words("turn_tail")
+        self.leave_form = words("leave_form")
+        self.right_correct_before = words("right_correct_before")
+        self.right_adverb_after_turn = words("right_adverb_after_turn")
+        self.turn_before_adverb = words("turn_before_adverb")
+        self.along_goal = words("along_goal")
+        self.follow_verb = words("follow_verb")
+        self.way_prep = words("way_prep")
+        self.way_noun = words("way_noun")
+        self.continue_verb = words("continue_verb")
+        self.continue_needs_particle = words("continue_needs_particle")
+        self.continue_particle = words("continue_particle")
+        self.clause_preposition = words("clause_preposition")
+        self.verb_gap_word = words("verb_gap_word")
+        self.landmark_and = words("landmark_and")
+        self.not_landmark_head = words("not_landmark_head")
+        self.landmark_end = words("landmark_end")
+        self.negation_or = words("negation_or")
