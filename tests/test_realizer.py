@@ -285,3 +285,11 @@ def test_template_generator_writes_entries_that_execute(tmp_path):
     first = out.read_text()
     assert gen.main(argv) == 0 and out.read_text() == first  # deterministic for a seed
     assert not list(out.parent.glob("*.tmp"))
+
+
+def test_the_shipped_template_file_regenerates_byte_for_byte(tmp_path):
+    """datasets/guidance/template.jsonl is what the generator writes for 1700 entries and seed 7."""
+    shipped = Path(__file__).resolve().parent.parent / "datasets" / "guidance" / "template.jsonl"
+    out = tmp_path / "template.jsonl"
+    assert _load_generator().main(["--n", "1700", "--seed", "7", "--out", str(out)]) == 0
+    assert out.read_bytes() == shipped.read_bytes()

@@ -1,0 +1,152 @@
+"""The public surface a refactor must keep, recorded before the house-layout refactor (issue 8): every public
+name at its import path, the parameters of the main functions, and the CLI's commands, arguments and options.
+
+A name may move to another module, but its old path keeps working; the CLI may gain commands and options,
+never lose one.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+
+import pytest
+import typer
+from lang2sym.cli.app import app
+from typer.testing import CliRunner
+
+#: module -> the public names importable from it (outside the engine, which has its own issue)
+PUBLIC = {
+    "lang2sym.realizer": "CuePlan PHENOMENA Realization VOICES realize",
+    "lang2sym.datasets": (
+        "CUE_TYPES DatasetError FIELDS OPTIONAL_FIELDS ORIGINS PHENOMENA Problem SPLITS STYLES data_root "
+        "entry_count expected_confidence floorplan_names iter_entries load load_floorplan stats tau_h_of "
+        "validate"
+    ),
+    "lang2sym.dataset_eval": "CONFIDENCE_TOLERANCE evaluate",
+    "lang2sym.evaluation": "CorpusError ENV_VAR corpus_files eval_dir read_jsonl",
+    "lang2sym.evaluation.ami": (
+        "AMIReport CORRECTION_TYPES DEFAULT Error Item KINDS PATTERN adjacent_repeats dm_spans evaluate "
+        "gold_spans load predicted_spans"
+    ),
+    "lang2sym.evaluation.disflqa": "ARTEFACTS DEFAULT DisflQAReport Failure Item evaluate load",
+    "lang2sym.evaluation.metrics": (
+        "PRF Span normalize overlaps removed_word_prf removed_words span_prf total words"
+    ),
+    "lang2sym.evaluation.routes": "CUTOFF DEFAULT Item MARKUP PAUSE RoutesReport SourceCounts evaluate load",
+    "lang2sym.evaluation.runner": "BATCH Run symbolize_all",
+    "lang2sym.floorplan": (
+        "ExecutionError FloorPlan FloorPlanError HEADINGS Route SYMBOLS map_to_symbols relative_symbol turn"
+    ),
+    "lang2sym.trust": "CUE_CATEGORY TrustConfig symbol_confidence tau_h",
+    "lang2sym.io": "Terminated atomic_write replaced_atomically",
+    "lang2sym.jsonl": "file_lines json_error json_objects split_lines",
+    "lang2sym.textfile": "CHUNK TextFile TextFileError open_text",
+    "lang2sym.datasheet": "BEGIN END RARE_TAGS composition generated_block rewrite",
+    "lang2sym.frame": "OUTPUT_COLUMNS cached_symbolizer symbolize_frame symbolize_meta",
+    "lang2sym.html_view": "AFFECT_NAMES CSS LEGEND confidence_class number render_page write_page",
+    "lang2sym.guidance": "Cue Guidance Landmark Symbol",
+    # the lazy exports of the package root that do not belong to the engine
+    "lang2sym": "Cue FloorPlan Guidance Landmark Symbol analyze_audio",
+}
+
+#: function path -> its parameters, in order
+SIGNATURES = {
+    "lang2sym.realizer.realize": "symbols plan rng config places voice",
+    "lang2sym.datasets.load": "split path",
+    "lang2sym.datasets.iter_entries": "path",
+    "lang2sym.datasets.entry_count": "path",
+    "lang2sym.datasets.floorplan_names": "path",
+    "lang2sym.datasets.load_floorplan": "name path",
+    "lang2sym.datasets.validate": "path config",
+    "lang2sym.datasets.stats": "df",
+    "lang2sym.datasets.expected_confidence": "n_symbols cues config",
+    "lang2sym.datasets.tau_h_of": "confidence",
+    "lang2sym.dataset_eval.evaluate": "df symbolizer path",
+    "lang2sym.trust.symbol_confidence": "cue_types config",
+    "lang2sym.trust.tau_h": "confidences",
+    "lang2sym.io.atomic_write": "path mode encoding newline",
+}
+
+#: command -> its arguments and options (as typed on the command line)
+COMMANDS = {
+    "lang2sym": "--version",
+    "lang2sym symbolize": (
+        "text --input -i --output -o --format -f --input-format --a-hes --a-rep --a-unc --rules --add-rules "
+        "--remove-rule --html"
+    ),
+    "lang2sym analyze": (
+        "files --transcript -t --transcript-file --words --manifest -m --format -f --output -o --min-pause "
+        "--plot"
+    ),
+    "lang2sym dataset": "",
+    "lang2sym dataset validate": "path",
+    "lang2sym dataset stats": "--json --path",
+    "lang2sym dataset eval": "--split --origin --json --failures --path",
+    "lang2sym dataset show": "entry_id --out --floorplan --path",
+    "lang2sym eval": "",
+    "lang2sym eval disflqa": "--data --json --failures --limit",
+    "lang2sym eval ami": "--data --json --failures --limit",
+    "lang2sym eval routes": "--data --json --failures --limit",
+    "lang2sym sim": "",
+    "lang2sym sim train": (
+        "--out --profile --timesteps --seed --n-envs --mode --hearing --no-trust-reward --trust-reward "
+        "--start-target --threads --no-progress --progress"
+    ),
+    "lang2sym sim evaluate": "--policy --profile --episodes --mode --hearing --seed --json",
+    "lang2sym sim plot": "run --out --window",
+}
+
+
+def _resolve(path: str):
+    module, _, name = path.rpartition(".")
+    return getattr(importlib.import_module(module), name)
+
+
+@pytest.mark.parametrize(
+    "module, name", [(module, name) for module, names in PUBLIC.items() for name in names.split()]
+)
+def test_public_name_is_importable_by_its_path(module, name):
+    assert getattr(importlib.import_module(module), name) is not None
+
+
+def test_lazy_exports_are_listed():
+    import lang2sym
+
+    assert set(PUBLIC["lang2sym"].split()) <= set(lang2sym.__all__)
+
+
+@pytest.mark.parametrize("path", list(SIGNATURES))
+def test_function_keeps_its_parameters(path):
+    assert list(inspect.signature(_resolve(path)).parameters) == SIGNATURES[path].split()
+
+
+def _commands() -> dict:
+    """Every command of the CLI by its full name, as click objects."""
+    found = {}
+
+    def walk(command, name: str) -> None:
+        found[name] = command
+        for sub_name, sub in getattr(command, "commands", {}).items():
+            walk(sub, f"{name} {sub_name}")
+
+    walk(typer.main.get_command(app), "lang2sym")
+    return found
+
+
+@pytest.mark.parametrize("name", list(COMMANDS))
+def test_command_keeps_its_arguments_and_options(name):
+    command = _commands().get(name)
+    assert command is not None, f"{name} is gone"
+    typed = set()
+    for param in command.params:
+        typed |= set(param.opts + param.secondary_opts)
+    missing = set(COMMANDS[name].split()) - typed
+    assert not missing, f"{name} lost {sorted(missing)}"
+
+
+@pytest.mark.parametrize("name", list(COMMANDS))
+def test_command_help_works(name):
+    result = CliRunner().invoke(app, [*name.split()[1:], "--help"])
+    assert result.exit_code == 0, result.output
+    assert "Usage:" in result.output
