@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import csv
-import json
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-from lang2sym.jsonl import json_error, split_lines
+from lang2sym.jsonl import parse_object, split_lines
 from lang2sym.textfile import TextFile, TextFileError, open_text
 
 FORMATS = ("txt", "jsonl", "csv")
@@ -79,11 +78,9 @@ def read_records(stream: IO[str], fmt: str, source: str, key: str = "text") -> I
 
 def _json_record(number: int, line: str, key: str) -> Record:
     try:
-        data = json.loads(line)
-    except json.JSONDecodeError as exc:
-        return Record(number, {}, None, json_error(exc))
-    if not isinstance(data, dict):
-        return Record(number, {}, None, f"expected a JSON object, got {type(data).__name__}")
+        data = parse_object(line)
+    except ValueError as exc:
+        return Record(number, {}, None, str(exc))
     text = data.get(key)
     if not isinstance(text, str):
         problem = (

@@ -21,7 +21,8 @@ from pathlib import Path
 
 HEADINGS = ("N", "E", "S", "W")
 SYMBOLS = ("U", "L", "R", "D", "U*")
-_STEP = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}
+#: The grid step (dx, dy) of one move in each map direction (y grows to the north).
+STEP = {"N": (0, 1), "E": (1, 0), "S": (0, -1), "W": (-1, 0)}
 # How many quarter turns clockwise each egocentric symbol makes.
 _QUARTER_TURNS = {"U": 0, "U*": 0, "R": 1, "D": 2, "L": 3}
 
@@ -42,7 +43,7 @@ class ExecutionError(ValueError):
 
 def turn(heading: str, symbol: str) -> str:
     """The map heading after applying an egocentric ``symbol`` to ``heading``."""
-    if heading not in _STEP:
+    if heading not in STEP:
         raise ValueError(f"heading {heading!r} is not one of {', '.join(HEADINGS)}")
     if symbol not in _QUARTER_TURNS:
         raise ValueError(f"symbol {symbol!r} is not one of {', '.join(SYMBOLS)}")
@@ -52,7 +53,7 @@ def turn(heading: str, symbol: str) -> str:
 def relative_symbol(heading: str, direction: str) -> str:
     """The egocentric symbol (U, R, D, L) that turns a robot facing ``heading`` towards map ``direction``."""
     for heading_arg, name in ((heading, "heading"), (direction, "direction")):
-        if heading_arg not in _STEP:
+        if heading_arg not in STEP:
             raise ValueError(f"{name} {heading_arg!r} is not one of {', '.join(HEADINGS)}")
     quarter = (HEADINGS.index(direction) - HEADINGS.index(heading)) % 4
     return ("U", "R", "D", "L")[quarter]
@@ -190,7 +191,7 @@ class FloorPlan:
         Raises :class:`ExecutionError` naming the symbol, node and heading where a symbol has no branch.
         """
         node = self.node_of(start)
-        if heading not in _STEP:
+        if heading not in STEP:
             raise ValueError(f"heading {heading!r} is not one of {', '.join(HEADINGS)}")
         nodes, moves = [node], []
         for index, symbol in enumerate(symbols):

@@ -1,4 +1,4 @@
-"""Writing output files safely: :func:`atomic_write`.
+"""Writing output files safely: :func:`atomic_write` (and :func:`save_figure` for matplotlib figures).
 
 A regular file (or a new path) is written to a temporary file beside it and renamed into place only when all
 went well, so a failed or interrupted run never leaves a half-written file. A device (``/dev/null``), a FIFO,
@@ -79,6 +79,18 @@ def atomic_write(
         except BaseException:
             tmp.unlink(missing_ok=True)
             raise
+
+
+def save_figure(figure: Any, path: str | os.PathLike, **savefig: Any) -> None:
+    """Write a matplotlib ``figure`` to ``path`` with :func:`atomic_write`, in the format its suffix names
+    (PNG without one); ``savefig`` goes to ``Figure.savefig``. A ValueError lists the formats when
+    matplotlib cannot write the one asked for."""
+    fmt = Path(path).suffix.lstrip(".").lower() or "png"
+    supported = figure.canvas.get_supported_filetypes()
+    if fmt not in supported:
+        raise ValueError(f"cannot write {fmt!r} images; use one of {', '.join(sorted(supported))}")
+    with atomic_write(path, "wb") as stream:
+        figure.savefig(stream, format=fmt, **savefig)
 
 
 def _descriptor_named(path: Path) -> int | None:

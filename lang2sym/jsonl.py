@@ -40,6 +40,17 @@ def json_error(exc: json.JSONDecodeError) -> str:
     return f"not valid JSON: {exc.msg.removesuffix(' at')} at column {exc.colno}"
 
 
+def parse_object(line: str) -> dict[str, Any]:
+    """The JSON object on one line; a ValueError says what is wrong (not valid JSON, or not an object)."""
+    try:
+        item = json.loads(line)
+    except json.JSONDecodeError as exc:
+        raise ValueError(json_error(exc)) from exc
+    if not isinstance(item, dict):
+        raise ValueError(f"expected a JSON object, got {type(item).__name__}")
+    return item
+
+
 def json_objects(lines: Iterable[tuple[str, str]], error: type[Exception]) -> Iterator[dict[str, Any]]:
     """Parse ``(location, text)`` lines (location like ``file:12``) into dicts, skipping blank lines.
 
@@ -49,12 +60,9 @@ def json_objects(lines: Iterable[tuple[str, str]], error: type[Exception]) -> It
         if not line.strip():
             continue
         try:
-            item = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise error(f"{location}: {json_error(exc)}") from exc
-        if not isinstance(item, dict):
-            raise error(f"{location}: expected a JSON object, got {type(item).__name__}")
-        yield item
+            yield parse_object(line)
+        except ValueError as exc:
+            raise error(f"{location}: {exc}") from exc
 
 
 def file_lines(

@@ -25,8 +25,8 @@ from typing import Any
 
 from lang2sym.config import TrustConfig
 from lang2sym.datasets import PHENOMENA as DATASET_PHENOMENA
-from lang2sym.datasets import expected_confidence, tau_h_of
 from lang2sym.floorplan import SYMBOLS
+from lang2sym.trust import expected_confidence, tau_h_of
 
 # Tags are reported in the order of docs/dataset-format.md.
 PHENOMENA = DATASET_PHENOMENA

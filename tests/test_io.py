@@ -132,3 +132,20 @@ def test_dev_stdout_appends_where_the_shell_appends(tmp_path):
         subprocess.run([sys.executable, "-c", code], stdout=appended, check=True)
     assert log.read_text() == "earlier\nlater\n"
     assert leftovers(tmp_path) == []
+
+
+def test_save_figure_writes_the_format_of_the_suffix_atomically(tmp_path):
+    pytest.importorskip("matplotlib")  # the plot extra
+    from matplotlib.figure import Figure
+
+    from lang2sym.io import save_figure
+
+    figure = Figure(figsize=(2, 2))
+    figure.add_subplot().plot([0, 1], [1, 0])
+    save_figure(figure, tmp_path / "a.svg")
+    save_figure(figure, tmp_path / "b")
+    assert (tmp_path / "a.svg").read_text().lstrip().startswith("<?xml")
+    assert (tmp_path / "b").read_bytes().startswith(b"\x89PNG")
+    with pytest.raises(ValueError, match=r"cannot write 'docx' images; use one of .*png"):
+        save_figure(figure, tmp_path / "c.docx")
+    assert not (tmp_path / "c.docx").exists() and leftovers(tmp_path) == []

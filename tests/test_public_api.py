@@ -68,6 +68,20 @@ SIGNATURES = {
     "lang2sym.io.atomic_write": "path mode encoding newline",
 }
 
+#: old path -> the new home of a name that moved (the old path re-exports the same object)
+MOVED = {
+    "lang2sym.datasets.expected_confidence": "lang2sym.trust.expected_confidence",
+    "lang2sym.datasets.tau_h_of": "lang2sym.trust.tau_h_of",
+    "lang2sym.datasets.CUE_TYPES": "lang2sym.trust.CUE_TYPES",
+    "lang2sym.dataset_eval.CONFIDENCE_TOLERANCE": "lang2sym.trust.CONFIDENCE_TOLERANCE",
+    "lang2sym.dataset_eval.evaluate": "lang2sym.evaluation.lang2sym_dataset.evaluate",
+    "lang2sym.datasets.load": "lang2sym.datasets.reading.load",
+    "lang2sym.datasets.validate": "lang2sym.datasets.validation.validate",
+    "lang2sym.datasets.stats": "lang2sym.datasets.statistics.stats",
+    "lang2sym.datasets.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
+    "lang2sym.realizer.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
+}
+
 #: command -> its arguments and options (as typed on the command line)
 COMMANDS = {
     "lang2sym": "--version",
@@ -119,6 +133,18 @@ def test_lazy_exports_are_listed():
 @pytest.mark.parametrize("path", list(SIGNATURES))
 def test_function_keeps_its_parameters(path):
     assert list(inspect.signature(_resolve(path)).parameters) == SIGNATURES[path].split()
+
+
+@pytest.mark.parametrize("old, new", list(MOVED.items()))
+def test_moved_name_is_the_same_object_at_its_old_path(old, new):
+    assert _resolve(old) is _resolve(new)
+
+
+def test_cue_types_are_the_cue_categories():
+    from lang2sym.config import CUE_CATEGORY
+    from lang2sym.trust import CUE_TYPES
+
+    assert CUE_TYPES == tuple(CUE_CATEGORY) == ("hesitation", "repair", "repetition", "uncertainty")
 
 
 def _commands() -> dict:

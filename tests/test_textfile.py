@@ -129,3 +129,19 @@ def test_json_error_says_at_once(line):
     message = json_error(caught.value)
     assert not re.search(r"\bat at\b", message) and message.startswith("not valid JSON: ")
     assert re.search(r" at column \d+$", message)
+
+
+def test_parse_object_says_what_is_wrong_with_a_line():
+    assert jsonl.parse_object('{"a": [1, 2]}') == {"a": [1, 2]}
+    with pytest.raises(ValueError, match=r"^not valid JSON: .* at column 7$"):
+        jsonl.parse_object('{"a": ')
+    with pytest.raises(ValueError, match=r"^expected a JSON object, got list$"):
+        jsonl.parse_object("[1, 2]")
+
+
+def test_json_objects_names_the_line_of_a_bad_record():
+    lines = [("f.jsonl:1", '{"a": 1}'), ("f.jsonl:2", "  "), ("f.jsonl:3", "3")]
+    found = jsonl.json_objects(lines, KeyError)
+    assert next(found) == {"a": 1}
+    with pytest.raises(KeyError, match="f.jsonl:3: expected a JSON object, got int"):
+        next(found)
