@@ -1,7 +1,7 @@
-"""``lang2sym dataset ...``: validate, count, evaluate and draw the Lang2Sym dataset.
+"""``lang2sym dataset ...``: validate, count, evaluate, draw and generate the Lang2Sym dataset.
 
-Only typer is imported at module level: pandas, the symbolizer and matplotlib load inside the commands
-that need them, so that ``lang2sym --help`` stays fast.
+Only typer is imported at module level: pandas, the symbolizer, the realizer and matplotlib load inside the
+commands that need them, so that ``lang2sym --help`` stays fast.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 dataset_app = typer.Typer(
-    help="Validate, count, evaluate and draw the Lang2Sym dataset (route guidance with gold labels).",
+    help="Validate, count, evaluate, draw and generate the Lang2Sym dataset (route guidance, gold labels).",
     no_args_is_help=True,
 )
 
@@ -150,10 +150,7 @@ def evaluate(
         fail(
             f"{_where(path)}: no entries with split {split!r}" + (f" and origin {origin!r}" if origin else "")
         )
-    try:
-        from lang2sym import Symbolizer
-    except ImportError as exc:
-        fail(f"lang2sym.Symbolizer is not available: {exc}")
+    from lang2sym import Symbolizer  # the public name (tests put a fake there)
     from lang2sym.evaluation.lang2sym_dataset import evaluate as run_evaluation
 
     result = run_evaluation(df, Symbolizer(), path)
@@ -231,3 +228,53 @@ def _save(figure: Figure, out: Path) -> None:
         fail(f"--out {out}: {exc}")
     except OSError as exc:
         fail(f"--out {out}: cannot write there: {exc.strerror or exc}")
+
+
+# -- generate ----------------------------------------------------------------------------------------------
+@dataset_app.command()
+def generate(
+    n: Annotated[
+        int, typer.Option("--n", min=1, help="Number of entries, spread over the floor plans.")
+    ] = 1700,
+    seed: Annotated[int, typer.Option(help="Random seed: a seed always writes the same entries.")] = 7,
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", help="File to write (default: guidance/template.jsonl of the dataset)."),
+    ] = None,
+    path: Annotated[
+        Path | None,
+        typer.Option(
+            "--path", help="Dataset directory (floorplans/, splits.json) to use instead of the shipped data."
+        ),
+    ] = None,
+) -> None:
+    """Write the template entries: routes on the floor plans, said by the realizer, checked by the validator.
+
+    The defaults reproduce the shipped datasets/guidance/template.jsonl byte for byte.
+    """
+    from lang2sym.datasets import DatasetError
+    from lang2sym.datasets.reading import dataset_root
+    from lang2sym.realizer.templates import GenerationError, generate, read_inputs, write_entries
+
+    try:
+        if out is None:
+            default = dataset_root(path).joinpath("guidance", "template.jsonl")
+            if not isinstance(default, Path):
+                fail(f"{_where(path)} is not a directory that can be written to; give --out FILE")
+            out = default
+        plans, splits = read_inputs(path)
+        entries = generate(plans, splits, n, seed)
+    except DatasetError as exc:
+        fail(str(exc))
+    except GenerationError as exc:
+        fail(str(exc), code=1)
+    try:
+        write_entries(entries, out)
+    except OSError as exc:
+        fail(f"--out {out}: cannot write there: {exc.strerror or exc}")
+    with_cue = sum(1 for e in entries if e["cues"])
+    misleading = sum(1 for e in entries if e["misleading"])
+    typer.echo(
+        f"wrote {len(entries)} entries over {len(plans)} floor plans to {out} "
+        f"({with_cue} with cues, {misleading} misleading)"
+    )

@@ -98,6 +98,7 @@ COMMANDS = {
     "lang2sym dataset stats": "--json --path",
     "lang2sym dataset eval": "--split --origin --json --failures --path",
     "lang2sym dataset show": "entry_id --out --floorplan --path",
+    "lang2sym dataset generate": "--n --seed --out --path",  # new in the layout refactor
     "lang2sym eval": "",
     "lang2sym eval disflqa": "--data --json --failures --limit",
     "lang2sym eval ami": "--data --json --failures --limit",

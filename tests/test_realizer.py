@@ -1,21 +1,23 @@
-"""lang2sym.realizer: gold labels by construction, exact spans, determinism, and the template generator."""
+"""lang2sym.realizer: gold labels by construction, exact spans, determinism, and the template generator
+(``lang2sym dataset generate``)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import random
 import re
-import sys
 from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from typer.testing import CliRunner, Result
 
 from lang2sym.config import TrustConfig
+from lang2sym.datasets import STYLES, validate
 from lang2sym.floorplan import SYMBOLS, FloorPlan
 from lang2sym.realizer import VOICES, CuePlan, realize
+from lang2sym.realizer.templates import TEMPLATE_STYLES
 
 FILLERS = {"uh", "uhh", "um", "umm", "er", "err", "erm", "hmm", "mm", "ah", "eh"}
 AFFECT = {"hesitation": 0.5, "repair": 0.75, "repetition": 0.75, "uncertainty": 0.5}
@@ -238,38 +240,28 @@ def test_realized_routes_execute_to_their_target_and_name_route_places():
             assert mark["text"].lower().endswith(target.replace("_", " "))
 
 
-def _load_generator():
-    path = Path(__file__).resolve().parent.parent / "datasets" / "make_template_entries.py"
-    spec = importlib.util.spec_from_file_location("make_template_entries", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up while the script loads
-    spec.loader.exec_module(module)
-    return module
+def _generate(*args) -> Result:
+    from lang2sym.cli.app import app
+
+    return CliRunner().invoke(app, ["dataset", "generate", *map(str, args)])
 
 
-def test_template_generator_writes_entries_that_execute(tmp_path):
-    gen = _load_generator()
+def _dataset_root(tmp_path: Path, splits: dict) -> Path:
+    """A dataset root with two copies of PLAN (tiny_office, tiny_lab) and the given splits.json."""
     plans = tmp_path / "floorplans"
     plans.mkdir()
     (plans / "tiny_office.json").write_text(json.dumps(PLAN.to_dict()))
-    other = PLAN.to_dict() | {"name": "tiny_lab"}
-    (plans / "tiny_lab.json").write_text(json.dumps(other))
-    splits = tmp_path / "splits.json"
-    splits.write_text(json.dumps({"train": ["tiny_office"], "dev": ["tiny_lab"], "test": []}))
-    out = tmp_path / "guidance" / "template.jsonl"
-    argv = [
-        "--n",
-        "60",
-        "--seed",
-        "3",
-        "--floorplans",
-        str(plans),
-        "--splits",
-        str(splits),
-        "--out",
-        str(out),
-    ]
-    assert gen.main(argv) == 0
+    (plans / "tiny_lab.json").write_text(json.dumps(PLAN.to_dict() | {"name": "tiny_lab"}))
+    (tmp_path / "splits.json").write_text(json.dumps(splits))
+    return tmp_path
+
+
+def test_template_generator_writes_entries_that_execute(tmp_path):
+    root = _dataset_root(tmp_path, {"train": ["tiny_office"], "dev": ["tiny_lab"], "test": []})
+    result = _generate("--n", 60, "--seed", 3, "--path", root)
+    assert result.exit_code == 0, result.output
+    out = root / "guidance" / "template.jsonl"  # the default: the template file of the dataset read
+    assert f"wrote 60 entries over 2 floor plans to {out}" in result.output
     entries = [json.loads(line) for line in out.read_text().splitlines()]
     assert len(entries) == 60 and len({e["id"] for e in entries}) == 60
     assert {e["split"] for e in entries} == {"train", "dev"}
@@ -282,14 +274,34 @@ def test_template_generator_writes_entries_that_execute(tmp_path):
         if e["misleading"]:
             assert end != PLAN.places[e["target"]]
         assert e["confidence"] == expected_confidence(e["cues"], len(e["symbols"]))
+    assert validate(root) == []  # the dataset validator finds nothing wrong in what it wrote
     first = out.read_text()
-    assert gen.main(argv) == 0 and out.read_text() == first  # deterministic for a seed
+    assert _generate("--n", 60, "--seed", 3, "--path", root).exit_code == 0
+    assert out.read_text() == first  # deterministic for a seed
     assert not list(out.parent.glob("*.tmp"))
 
 
+def test_template_generator_refuses_plans_the_validator_rejects(tmp_path):
+    root = _dataset_root(tmp_path, {"train": ["tiny_office"], "dev": [], "test": []})
+    result = _generate("--n", 5, "--path", root, "--out", tmp_path / "out.jsonl")
+    assert result.exit_code == 1
+    assert "floorplans/tiny_lab.json: floor plan 'tiny_lab' is in no split of splits.json" in result.output
+    assert not (tmp_path / "out.jsonl").exists()
+    assert _generate("--n", 0, "--out", tmp_path / "out.jsonl").exit_code == 2
+    (tmp_path / "plain").mkdir()  # never falls back to the shipped data (and never writes into it)
+    result = _generate("--path", tmp_path / "plain")
+    assert result.exit_code == 2 and "is not a dataset directory: it has no floorplans/" in result.output
+
+
+def test_template_styles_are_the_dataset_styles():
+    assert {style.name for style in TEMPLATE_STYLES} == set(STYLES)
+    assert {style.voice for style in TEMPLATE_STYLES} <= set(VOICES)
+
+
 def test_the_shipped_template_file_regenerates_byte_for_byte(tmp_path):
-    """datasets/guidance/template.jsonl is what the generator writes for 1700 entries and seed 7."""
+    """datasets/guidance/template.jsonl is what `lang2sym dataset generate --n 1700 --seed 7` writes."""
     shipped = Path(__file__).resolve().parent.parent / "datasets" / "guidance" / "template.jsonl"
     out = tmp_path / "template.jsonl"
-    assert _load_generator().main(["--n", "1700", "--seed", "7", "--out", str(out)]) == 0
+    result = _generate("--n", 1700, "--seed", 7, "--out", out)
+    assert result.exit_code == 0, result.output
     assert out.read_bytes() == shipped.read_bytes()

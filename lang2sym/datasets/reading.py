@@ -42,6 +42,17 @@ def data_root() -> Traversable:
         ) from None
 
 
+def dataset_root(path: str | os.PathLike | None = None) -> Traversable:
+    """The dataset root ``path`` names: a directory holding ``floorplans/`` (and ``splits.json``); None is the
+    shipped data. Unlike :func:`resolve`, nothing falls back to the shipped data: a DatasetError says so."""
+    if path is None:
+        return data_root()
+    root = Path(path)
+    if not root.joinpath("floorplans").is_dir():
+        raise DatasetError(f"{root} is not a dataset directory: it has no floorplans/ directory")
+    return root
+
+
 @dataclass(frozen=True)
 class DataSource:
     """What a ``path`` names: the root with ``floorplans/`` and ``splits.json``, and the guidance files."""

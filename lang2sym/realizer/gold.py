@@ -6,9 +6,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from lang2sym.config import TrustConfig
 from lang2sym.datasets.schema import PHENOMENA
-from lang2sym.trust import expected_confidence, tau_h_of
+from lang2sym.trust import TrustConfig, expected_confidence, tau_h_of
 
 from .builder import TextBuilder
 

@@ -1,19 +1,75 @@
-"""Rendering: a realization said clause by clause, with the joiners between clauses, boosters, reordered
-pairs ("before you turn left, go straight") and the choice of surface form for each phrase."""
+"""Rendering: :func:`realize`, and the renderer that says a realization clause by clause, with the joiners
+between clauses, boosters, reordered pairs ("before you turn left, go straight") and the choice of surface
+form for each phrase."""
 
 from __future__ import annotations
 
 import random
 from collections.abc import Mapping, Sequence
+from typing import Any
+
+from lang2sym.floorplan import SYMBOLS
+from lang2sym.trust import TrustConfig
 
 from .builder import TextBuilder
 from .cues import CueWriter
-from .gold import LabelledText
+from .gold import LabelledText, Realization
 from .lexicon import BOOSTERS_IMPERATIVE, BOOSTERS_NOUN_PHRASE
 from .phrases import Phrase
 from .plan import Clause, CuePlan, plan_clauses
 from .remarks import RemarkWriter
 from .surface import Surface, elliptical, imperative, negated, noun_phrase
+
+VOICES = ("plain", "terse", "chatty", "confident", "lost", "non_native", "asr")
+_NO_CUES = CuePlan()
+
+
+def _allowed_voice(voice: str) -> str:
+    if voice not in VOICES:
+        raise ValueError(f"voice {voice!r} is not one of {', '.join(VOICES)}")
+    return voice
+
+
+def _trust_config(config: Any) -> TrustConfig:
+    """A TrustConfig from ``config``: None, a TrustConfig, a mapping or an object with a_hes/a_rep/a_unc."""
+    if config is None or isinstance(config, TrustConfig):
+        return config or TrustConfig()
+    names = ("a_hes", "a_rep", "a_unc")
+    if isinstance(config, Mapping):
+        return TrustConfig(**{n: config[n] for n in names if n in config})
+    return TrustConfig(**{n: getattr(config, n) for n in names if hasattr(config, n)})
+
+
+def realize(
+    symbols: Sequence[str],
+    plan: CuePlan = _NO_CUES,
+    rng: random.Random | int | None = None,
+    config: Any = None,
+    places: Mapping[int, Sequence[str]] | None = None,
+    *,
+    voice: str = "plain",
+) -> Realization:
+    """Turn ``symbols`` into guidance text with its gold labels.
+
+    ``plan`` sets how often each cue is used; ``rng`` (a ``random.Random`` or a seed) makes the output
+    reproducible; ``config`` is anything with ``a_hes``, ``a_rep``, ``a_unc`` (attributes or mapping keys;
+    missing ones are ``TrustConfig()``'s); ``places`` maps a symbol index to the names of the places at the
+    node that symbol brings the robot to (the last symbol's places are named as the destination; key ``-1``
+    names the place for guidance without symbols). They only add landmark remarks, never symbols. ``voice``
+    is one of :data:`VOICES` and shapes the wording ("terse" is short, "asr" lowercase without punctuation).
+    Pass ``"U*"`` for a straight run that reaches the end of the corridor ("go to the end of the hall").
+    """
+    symbols = list(symbols)
+    for index, symbol in enumerate(symbols):
+        if symbol not in SYMBOLS:
+            raise ValueError(f"symbols[{index}] is {symbol!r}, not one of {', '.join(SYMBOLS)}")
+    if not isinstance(plan, CuePlan):
+        raise TypeError(f"plan must be a CuePlan, got {type(plan).__name__}")
+    if not isinstance(rng, random.Random):
+        rng = random.Random(rng)
+    config = _trust_config(config)
+    text = Renderer(symbols, plan, rng, places or {}, _allowed_voice(voice)).render()
+    return text.realization(symbols, config)
 
 
 class Renderer:

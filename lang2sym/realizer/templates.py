@@ -1,39 +1,42 @@
-"""Generate the template guidance entries of the Lang2Sym dataset: ``datasets/guidance/template.jsonl``.
+"""The template entries of the Lang2Sym dataset (``datasets/guidance/template.jsonl``).
 
 For every floor plan, draw (start node, heading, target place), find the route with
-``FloorPlan.shortest_symbols`` and let ``lang2sym.realizer`` say it in one of the dataset's voices with a cue
-plan that fits the voice. About one entry in ten is misleading: the bystander confuses the target with a
-neighbouring place and gives the route there (``misleading``/``leads_to``). Every entry is executed on its
-floor plan before the file is written, and the file is replaced atomically.
+``FloorPlan.shortest_symbols`` and let the realizer say it in one of the dataset's styles with a cue plan
+that fits the style. About one entry in ten is misleading: the bystander confuses the target with a
+neighbouring place and gives the route there (``misleading``/``leads_to``). The floor plans and splits are
+read, and every entry is checked, by the dataset's own validator (:mod:`lang2sym.datasets.validation`);
+the file is replaced atomically.
 
-    python datasets/make_template_entries.py [--n 1700] [--seed 7] [--floorplans DIR] [--out FILE]
+    lang2sym dataset generate [--n 1700] [--seed 7] [--path DATASET] [--out FILE]
 """
 
 from __future__ import annotations
 
-import argparse
 import json
+import os
 import random
-import sys
 from collections import deque
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-if __package__ in (None, ""):  # run as a script from a checkout: make the repo's lang2sym importable
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from lang2sym.datasets.reading import dataset_root
+from lang2sym.datasets.validation import entry_problems, read_plans_and_splits
+from lang2sym.floorplan import HEADINGS, FloorPlan
+from lang2sym.io import atomic_write
 
-from lang2sym.floorplan import HEADINGS, FloorPlan  # noqa: E402
-from lang2sym.io import atomic_write  # noqa: E402
-from lang2sym.realizer import CuePlan, Realization, realize  # noqa: E402
+from .gold import Realization
+from .plan import CuePlan
+from .render import realize
 
-HERE = Path(__file__).resolve().parent
 MISLEADING_RATE = 0.1
 NO_DIRECTION_RATE = 0.015
 
 
 @dataclass(frozen=True)
 class Style:
-    """A voice of the dataset: how often it is used, the realizer voice, its cue plans, what it must show."""
+    """A style of the dataset (its ``style`` field): how often it is used, the realizer voice, its cue plan,
+    what it must show."""
 
     name: str
     weight: float
@@ -44,7 +47,8 @@ class Style:
     needs: tuple[str, ...] = ()  # cue types one of which an entry with cues must carry
 
 
-STYLES = (
+#: The styles of the template entries, one per name of :data:`lang2sym.datasets.STYLES`.
+TEMPLATE_STYLES = (
     Style("terse", 0.12, "terse", 1.0, CuePlan(), 0.0),
     Style("confident", 0.12, "confident", 1.0, CuePlan(), 0.3),
     Style(
@@ -92,21 +96,16 @@ class GenerationError(RuntimeError):
     """An entry that could not be generated or does not check out."""
 
 
-def load_plans(directory: Path) -> list[FloorPlan]:
-    files = sorted(directory.glob("*.json"))
-    if not files:
-        raise GenerationError(f"{directory}: no floor plans (*.json) found")
-    return [FloorPlan.load(f) for f in files]
-
-
-def load_splits(path: Path) -> dict[str, str]:
-    """Floor plan name -> split, from ``splits.json`` (keys train/dev/test, each a list of plan names)."""
-    data = json.loads(path.read_text(encoding="utf-8"))
-    out = {}
-    for split in ("train", "dev", "test"):
-        for name in data.get(split, []):
-            out[name] = split
-    return out
+def read_inputs(path: str | os.PathLike | None = None) -> tuple[list[FloorPlan], dict[str, str]]:
+    """The floor plans (in name order) and the split of each, from the dataset directory ``path`` (default:
+    the shipped data). A DatasetError if it is none, a GenerationError lists the validator's problems."""
+    plans, split_of, problems = read_plans_and_splits(dataset_root(path))
+    if problems:
+        listed = "\n".join(f"  {problem}" for problem in problems)
+        raise GenerationError(f"the floor plans or splits.json have {len(problems)} problem(s):\n{listed}")
+    if not plans:
+        raise GenerationError("the dataset has no floor plans (floorplans/*.json)")
+    return [plans[name] for name in sorted(plans)], split_of
 
 
 def hop_distances(plan: FloorPlan, source: str) -> dict[str, int]:
@@ -193,7 +192,7 @@ def make_entry(plan: FloorPlan, split: str, number: int, rng: random.Random, see
             continue  # a wrong route that passes the target on the way is not a confusion of neighbours
         if len(symbols) > 8:
             continue
-        style = rng.choices(STYLES, weights=[s.weight for s in STYLES])[0]
+        style = rng.choices(TEMPLATE_STYLES, weights=[s.weight for s in TEMPLATE_STYLES])[0]
         realization = _realize_in_style(style, symbols, plan, start, heading, target, rng)
         if realization is None or realization.text in seen:
             continue
@@ -217,7 +216,7 @@ def make_entry(plan: FloorPlan, split: str, number: int, rng: random.Random, see
             "misleading": misleading,
             "leads_to": leads_to,
         }
-        check_entry(entry, plan)
+        check_entry(entry, plan, split)
         return entry
     raise GenerationError(
         f"floor plan {plan.name!r}: no usable route/text after 200 draws for entry {number}"
@@ -248,33 +247,18 @@ def _realize_in_style(
     return None
 
 
-def check_entry(entry: dict, plan: FloorPlan) -> None:
-    """Raise GenerationError if the entry's route, spans or labels are not right."""
-    where = entry["id"]
-    route = plan.execute(entry["symbols"], entry["start"], entry["heading"])
-    goal = entry["leads_to"] if entry["misleading"] else entry["target"]
-    if route.end != plan.places[goal]:
-        raise GenerationError(f"{where}: symbols {entry['symbols']} end at {route.end}, not at {goal!r}")
-    if entry["misleading"] and route.end == plan.places[entry["target"]]:
-        raise GenerationError(f"{where}: misleading entry ends at its target {entry['target']!r}")
-    text = entry["text"]
-    for cue in entry["cues"]:
-        if text[cue["start"] : cue["end"]] != cue["text"]:
-            raise GenerationError(f"{where}: cue {cue} does not match the text")
-        for key in ("repair", "interregnum"):
-            if key in cue and not 0 <= cue[key][0] < cue[key][1] <= len(text):
-                raise GenerationError(f"{where}: cue {key} span {cue[key]} outside the text")
-    for mark in entry["landmarks"]:
-        if text[mark["start"] : mark["end"]] != mark["text"]:
-            raise GenerationError(f"{where}: landmark {mark} does not match the text")
-    if len(entry["confidence"]) != len(entry["symbols"]):
-        raise GenerationError(
-            f"{where}: {len(entry['confidence'])} confidences for {len(entry['symbols'])} symbols"
-        )
+def check_entry(entry: dict, plan: FloorPlan, split: str) -> None:
+    """Raise GenerationError if the dataset validator finds anything wrong with the entry."""
+    problems = entry_problems(entry, {plan.name: plan}, {plan.name: split})
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise GenerationError(f"{entry['id']}: {problems[0]}{more}")
 
 
-def generate(plans: list[FloorPlan], splits: dict[str, str], n: int, seed: int) -> list[dict]:
-    """``n`` entries spread evenly over ``plans`` (deterministic for a seed)."""
+def generate(plans: list[FloorPlan], splits: Mapping[str, str], n: int, seed: int) -> list[dict]:
+    """``n`` entries spread evenly over ``plans`` (deterministic for a seed); ``splits``: plan -> split."""
+    if n < 1:
+        raise ValueError(f"the number of entries must be at least 1, got {n}")
     missing = [p.name for p in plans if p.name not in splits]
     if missing:
         raise GenerationError(f"floor plan(s) {missing} are in no split of splits.json")
@@ -287,39 +271,8 @@ def generate(plans: list[FloorPlan], splits: dict[str, str], n: int, seed: int) 
     return entries
 
 
-def write_atomic(entries: list[dict], out: Path) -> None:
-    out.parent.mkdir(parents=True, exist_ok=True)
+def write_entries(entries: list[dict], out: str | os.PathLike) -> None:
+    """Write the entries as JSON Lines, replacing ``out`` atomically (its directory is made if needed)."""
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
     with atomic_write(out) as fh:
         fh.writelines(json.dumps(entry, ensure_ascii=False) + "\n" for entry in entries)
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=1700, help="number of entries (spread over the floor plans)")
-    parser.add_argument("--seed", type=int, default=7)
-    parser.add_argument(
-        "--floorplans", type=Path, default=HERE / "floorplans", help="directory of plan JSONs"
-    )
-    parser.add_argument("--splits", type=Path, default=HERE / "splits.json")
-    parser.add_argument("--out", type=Path, default=HERE / "guidance" / "template.jsonl")
-    args = parser.parse_args(argv)
-    if args.n < 1:
-        parser.error(f"--n must be at least 1, got {args.n}")
-    try:
-        plans = load_plans(args.floorplans)
-        entries = generate(plans, load_splits(args.splits), args.n, args.seed)
-    except (GenerationError, ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
-    write_atomic(entries, args.out)
-    with_cue = sum(1 for e in entries if e["cues"])
-    misleading = sum(1 for e in entries if e["misleading"])
-    print(
-        f"wrote {len(entries)} entries over {len(plans)} floor plans to {args.out} "
-        f"({with_cue} with cues, {misleading} misleading)"
-    )
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
