@@ -107,8 +107,8 @@ def _read_transcript(path: Path) -> str:
 
 
 def _symbolizer(min_pause: float):
-    from lang2sym.config import TrustConfig
     from lang2sym.pipeline import Symbolizer
+    from lang2sym.trust import TrustConfig
 
     try:
         return Symbolizer(TrustConfig(min_pause_s=min_pause))

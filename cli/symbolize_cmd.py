@@ -103,8 +103,8 @@ def symbolize_command(
 
 
 def _symbolizer(a_hes: float, a_rep: float, a_unc: float, rules):
-    from lang2sym.config import TrustConfig
     from lang2sym.pipeline import Symbolizer
+    from lang2sym.trust import TrustConfig
 
     try:
         config = TrustConfig(a_hes=a_hes, a_rep=a_rep, a_unc=a_unc)
@@ -128,8 +128,8 @@ def _one(symbolizer, text: str, fmt: str, output: str | None):
 
 
 def _write_html(path: str, guidance, a_hes: float, a_rep: float, a_unc: float) -> None:
-    from lang2sym.config import TrustConfig
     from lang2sym.html_view import write_page
+    from lang2sym.trust import TrustConfig
 
     try:
         write_page(path, [guidance], config=TrustConfig(a_hes=a_hes, a_rep=a_rep, a_unc=a_unc))

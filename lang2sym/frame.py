@@ -15,7 +15,8 @@ from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
-from . import MAX_CHARS, Symbolizer, TrustConfig
+from .pipeline import MAX_CHARS, Symbolizer
+from .trust import TrustConfig
 
 if TYPE_CHECKING:  # pragma: no cover
     from .guidance import Guidance

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # pragma: no cover
     from .audio.types import AudioInfo
-    from .config import TrustConfig
+    from .trust import TrustConfig
 
 
 @dataclass(frozen=True)

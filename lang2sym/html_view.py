@@ -21,8 +21,8 @@ from typing import TYPE_CHECKING
 from .io import atomic_write
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .config import TrustConfig
     from .guidance import Cue, Guidance
+    from .trust import TrustConfig
 
 #: Affect name per cue type (spec section 2); repair and repetition share A_rep.
 AFFECT_NAMES = {"hesitation": "A_hes", "repair": "A_rep", "repetition": "A_rep", "uncertainty": "A_unc"}
@@ -100,7 +100,7 @@ def render_page(
     """One HTML page for one or more pieces of guidance.
 
     ``labels`` names each section (default "Guidance 1", "Guidance 2", ...). With ``config`` (the
-    :class:`~lang2sym.config.TrustConfig` the guidance was symbolized with) the symbol table shows the affect
+    :class:`~lang2sym.trust.TrustConfig` the guidance was symbolized with) the symbol table shows the affect
     values multiplied, e.g. ``0.75 x 0.5 = 0.375``; without it, only their names (``A_rep x A_hes``).
     """
     items = list(guidance)

@@ -15,11 +15,10 @@ from dataclasses import dataclass
 from importlib.resources.abc import Traversable
 from typing import Any
 
-from lang2sym.config import TrustConfig
 from lang2sym.floorplan import ExecutionError, FloorPlan, FloorPlanError
 from lang2sym.jsonl import parse_object
 from lang2sym.textfile import TextFileError, open_text
-from lang2sym.trust import CONFIDENCE_TOLERANCE, CUE_TYPES, expected_confidence
+from lang2sym.trust import CONFIDENCE_TOLERANCE, CUE_TYPES, TrustConfig, expected_confidence
 
 from .reading import entry_lines, read_floorplan, resolve
 from .schema import FIELD_CHECKS, ID_PATTERN, OPTIONAL_FIELDS, SPLITS, is_int

@@ -28,7 +28,7 @@ from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
-from . import corpus_files, read_jsonl
+from .corpora import corpus_files, read_jsonl
 from .metrics import PRF, Span, overlaps, span_prf
 from .runner import symbolize_all
 

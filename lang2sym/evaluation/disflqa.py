@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from . import corpus_files, read_jsonl
+from .corpora import corpus_files, read_jsonl
 from .metrics import PRF, normalize, removed_word_prf, words
 from .runner import symbolize_all
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from . import corpus_files, read_jsonl
+from .corpora import corpus_files, read_jsonl
 from .runner import symbolize_all
 
 DEFAULT = "routes"
