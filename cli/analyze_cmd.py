@@ -12,6 +12,8 @@ from typing import IO, Annotated, Any
 
 import typer
 
+from lang2sym.trust import TrustConfig
+
 from .batch import dumps, output_record
 from .errors import fail
 from .output import output_stream, progress, summary
@@ -54,7 +56,7 @@ def analyze_command(
     min_pause: Annotated[
         float,
         typer.Option("--min-pause", help="Shortest silence (s) between words that counts as hesitation."),
-    ] = 0.5,
+    ] = TrustConfig.min_pause_s,
     plot: Annotated[
         Path | None,
         typer.Option("--plot", help="For one FILE: draw waveform, words, pauses and symbols (PNG)."),
@@ -103,12 +105,11 @@ def _read_transcript(path: Path) -> str:
         return path.read_text(encoding="utf-8").strip()
     except (OSError, UnicodeDecodeError) as exc:
         fail(f"--transcript-file {path}: cannot read: {getattr(exc, 'strerror', None) or exc}")
-    raise AssertionError  # unreachable: _fail raises
+    raise AssertionError  # unreachable: fail raises
 
 
 def _symbolizer(min_pause: float):
     from lang2sym.pipeline import Symbolizer
-    from lang2sym.trust import TrustConfig
 
     try:
         return Symbolizer(TrustConfig(min_pause_s=min_pause))

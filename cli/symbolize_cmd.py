@@ -9,6 +9,8 @@ from typing import Annotated, Any
 
 import typer
 
+from lang2sym.trust import TrustConfig
+
 from .batch import dumps, symbolize_chunks, write_chunks
 from .errors import fail
 from .output import output_stream, progress, summary
@@ -44,9 +46,9 @@ def symbolize_command(
     input_fmt: Annotated[
         str | None, typer.Option("--input-format", help=f"Override the input format: {', '.join(FORMATS)}.")
     ] = None,
-    a_hes: Annotated[float, typer.Option(help="Affect of a hesitation.")] = 0.5,
-    a_rep: Annotated[float, typer.Option(help="Affect of a repair or repetition.")] = 0.75,
-    a_unc: Annotated[float, typer.Option(help="Affect of an uncertainty cue.")] = 0.5,
+    a_hes: Annotated[float, typer.Option(help="Affect of a hesitation.")] = TrustConfig.a_hes,
+    a_rep: Annotated[float, typer.Option(help="Affect of a repair or repetition.")] = TrustConfig.a_rep,
+    a_unc: Annotated[float, typer.Option(help="Affect of an uncertainty cue.")] = TrustConfig.a_unc,
     rules: Annotated[
         Path | None,
         typer.Option(help="A JSONL rule file or directory to use INSTEAD of all the shipped rules."),
@@ -104,7 +106,6 @@ def symbolize_command(
 
 def _symbolizer(a_hes: float, a_rep: float, a_unc: float, rules):
     from lang2sym.pipeline import Symbolizer
-    from lang2sym.trust import TrustConfig
 
     try:
         config = TrustConfig(a_hes=a_hes, a_rep=a_rep, a_unc=a_unc)
@@ -129,7 +130,6 @@ def _one(symbolizer, text: str, fmt: str, output: str | None):
 
 def _write_html(path: str, guidance, a_hes: float, a_rep: float, a_unc: float) -> None:
     from lang2sym.html_view import write_page
-    from lang2sym.trust import TrustConfig
 
     try:
         write_page(path, [guidance], config=TrustConfig(a_hes=a_hes, a_rep=a_rep, a_unc=a_unc))

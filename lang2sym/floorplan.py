@@ -215,9 +215,18 @@ class FloorPlan:
                     break
         return Route(nodes=tuple(nodes), moves=tuple(moves), heading=heading)
 
-    def to_map_directions(self, symbols: Sequence[str], start: str, heading: str) -> list[str]:
-        """The map direction (N/E/S/W) of every move the symbols make (``U*`` may make several)."""
-        return list(self.execute(symbols, start, heading).moves)
+    def hop_distances(self, source: str) -> dict[str, int]:
+        """Corridor hops from ``source`` (a node or place) to every node it can reach (breadth-first)."""
+        source = self.node_of(source)
+        dist = {source: 0}
+        queue = deque([source])
+        while queue:
+            node = queue.popleft()
+            for nxt in self._neighbours[node].values():
+                if nxt not in dist:
+                    dist[nxt] = dist[node] + 1
+                    queue.append(nxt)
+        return dist
 
     def shortest_symbols(self, start: str, heading: str, target: str, compress: bool = False) -> list[str]:
         """The fewest symbols (U/L/R/D) that take the robot from ``start``/``heading`` to ``target``.

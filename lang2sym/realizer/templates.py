@@ -15,7 +15,6 @@ from __future__ import annotations
 import json
 import os
 import random
-from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -108,23 +107,10 @@ def read_inputs(path: str | os.PathLike | None = None) -> tuple[list[FloorPlan],
     return [plans[name] for name in sorted(plans)], split_of
 
 
-def hop_distances(plan: FloorPlan, source: str) -> dict[str, int]:
-    """Corridor hops from ``source`` to every node (breadth-first)."""
-    dist = {source: 0}
-    queue = deque([source])
-    while queue:
-        node = queue.popleft()
-        for nxt in plan.neighbours(node).values():
-            if nxt not in dist:
-                dist[nxt] = dist[node] + 1
-                queue.append(nxt)
-    return dist
-
-
 def neighbouring_places(plan: FloorPlan, target: str) -> list[str]:
     """Places at other nodes closest to ``target``'s node: the places a bystander could confuse it with."""
     target_node = plan.places[target]
-    dist = hop_distances(plan, target_node)
+    dist = plan.hop_distances(target_node)
     others = [
         (dist[node], place) for place, node in plan.places.items() if node != target_node and node in dist
     ]
