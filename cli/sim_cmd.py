@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, NoReturn
+from typing import Annotated
 
 import typer
+
+from .errors import fail
 
 sim_app = typer.Typer(
     help="TrustNav: a robot learns how far to trust bystanders' spoken directions (PPO; the sim extra).",
@@ -39,11 +41,6 @@ HearingOption = Annotated[
 ]
 
 
-def _fail(message: str, code: int = 2) -> NoReturn:
-    typer.echo(f"lang2sym sim: error: {message}", err=True)
-    raise typer.Exit(code)
-
-
 def _env_config(profile: str, mode: str, hearing: str, **options):
     from lang2sym.sim.train import env_config
 
@@ -53,7 +50,7 @@ def _env_config(profile: str, mode: str, hearing: str, **options):
 
         build_env(config).close()  # checks every argument
     except ValueError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     return config
 
 
@@ -84,7 +81,7 @@ def train_command(
     reward = RewardConfig() if trust_reward else replace(RewardConfig(), w_o=0.0)
     config = _env_config(profile, mode, hearing, reward=reward, start_target=start_target)
     if out.exists() and not out.is_dir():
-        _fail(f"--out {out} exists and is not a directory")
+        fail(f"--out {out} exists and is not a directory")
     settings = replace(PPOSettings(), n_envs=n_envs, torch_threads=threads)
     saved = train(out, config, timesteps, seed, settings, progress=progress)
     typer.echo(
@@ -123,14 +120,14 @@ def evaluate_command(
         try:
             config, model = read_config(policy), load_model(policy)
         except RunError as exc:
-            _fail(str(exc))
+            fail(str(exc))
         env_cfg = {**config["env"], **overrides}
         agent = LearnedPolicy(model)
     else:
         try:
             agent = make_policy(policy, seed)
         except ValueError as exc:
-            _fail(f"{exc} (or a run directory; {policy!r} is neither)")
+            fail(f"{exc} (or a run directory; {policy!r} is neither)")
         env_cfg = _env_config(
             overrides.get("profile", "office"),
             overrides.get("mode", "paper"),
@@ -140,7 +137,7 @@ def evaluate_command(
         env = build_env(env_cfg)
         report = evaluate(env, agent, episodes, seed)
     except ValueError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     if as_json:
         typer.echo(json.dumps({k: report[k] for k in METRICS}, indent=2))
         return
@@ -164,5 +161,5 @@ def plot_command(
     try:
         plot_run(run, out, window)
     except RunError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     typer.echo(f"wrote {out}")

@@ -76,6 +76,8 @@ def test_version():
         (("dataset", "stats", "--path", "/no/such"), "lang2sym dataset stats: error: dataset path /no/such"),
         (("dataset", "eval", "--split", "x"), "lang2sym dataset eval: error: --split 'x'"),
         (("eval", "ami", "--data", "/no/such.jsonl"), "lang2sym eval ami: error: /no/such.jsonl"),
+        (("analyze", "/no/such.wav"), "lang2sym analyze: error: /no/such.wav: no such file"),
+        (("sim", "evaluate", "--policy", "x"), "lang2sym sim evaluate: error: unknown policy 'x'"),
     ],
 )
 def test_every_command_says_errors_the_same_way(args, prefix):
