@@ -53,6 +53,15 @@ def test_execute_straight_turns_and_second_left():
     assert "symbol 1 (U) has no branch at node 'b' facing E" in str(err.value)
 
 
+def test_hop_distances_count_corridors_from_a_node_or_a_place():
+    assert PLAN.hop_distances("a") == {"a": 0, "b": 1, "c": 2, "d": 3, "f": 3, "g": 3, "e": 4}
+    assert PLAN.hop_distances("lab") == PLAN.hop_distances("e")
+    island = FloorPlan.from_dict(
+        {"name": "i", "nodes": {"x": [0, 0], "y": [1, 0], "z": [5, 5]}, "edges": [["x", "y"]]}
+    )
+    assert island.hop_distances("x") == {"x": 0, "y": 1}  # z is unreachable: not listed
+
+
 def test_u_star_runs_to_the_end_of_the_corridor_and_d_goes_back():
     assert PLAN.execute(["U*"], "b", "N").end == "f"
     assert PLAN.execute(["U*", "D"], "b", "N").nodes == ("b", "c", "f", "c")

@@ -65,7 +65,8 @@ class World:
             [tuple(int(row[(h + QUARTER_TURNS[m]) % 4] >= 0) for m in "LRUD") for h in range(4)]
             for row in self.next_node
         ]
-        self.hops = [self._bfs(i) for i in range(n)]  # hops[a][b]: fewest corridors from a to b
+        # hops[a][b]: fewest corridors from a to b (-1: unreachable)
+        self.hops = [[dist.get(b, -1) for b in self.names] for dist in map(plan.hop_distances, self.names)]
         self.places_at: dict[int, list[str]] = {}
         for place, node in plan.places.items():
             self.places_at.setdefault(self.index[node], []).append(place)
@@ -84,18 +85,6 @@ class World:
         # corridors once each, with their lengths, for spawning bystanders uniformly along them
         self.corridors = [(self.index[a], self.index[b]) for a, b in plan.edges]
         self.corridor_lengths = [self.distance(a, b) for a, b in self.corridors]
-
-    def _bfs(self, start: int) -> list[int]:
-        dist = [-1] * len(self.names)
-        dist[start] = 0
-        queue = deque([start])
-        while queue:
-            node = queue.popleft()
-            for nxt in self.next_node[node]:
-                if nxt >= 0 and dist[nxt] < 0:
-                    dist[nxt] = dist[node] + 1
-                    queue.append(nxt)
-        return dist
 
     def distance(self, a: int, b: int) -> float:
         (ax, ay), (bx, by) = self.pos[a], self.pos[b]
