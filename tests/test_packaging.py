@@ -28,10 +28,17 @@ def test_wheel_contents(wheel):
     assert "lang2sym/symbolizer/data/lexicon.jsonl" in names
     assert "lang2sym/data/splits.json" in names
     assert "lang2sym/cli/app.py" in names
-    assert "lang2sym/realizer_lexicon.json" in names
+    assert "lang2sym/realizer/data/lexicon.json" in names
     assert sum(n.startswith("lang2sym/data/floorplans/") and n.endswith(".json") for n in names) >= 12
     assert any(n.startswith("lang2sym/data/guidance/") and n.endswith(".jsonl") for n in names)
     assert not any(n.startswith(("cli/", "datasets/", "tests/")) for n in names)
+
+
+def test_wheel_holds_every_subpackage(wheel):
+    names = set(zipfile.ZipFile(wheel).namelist())
+    packages = [p.parent.relative_to(ROOT).as_posix() for p in (ROOT / "lang2sym").rglob("__init__.py")]
+    assert len(packages) >= 8
+    assert [p for p in packages if f"{p}/__init__.py" not in names] == []
 
 
 def test_plain_install_loads_data_and_symbolizes(wheel, tmp_path):
@@ -45,6 +52,7 @@ def test_plain_install_loads_data_and_symbolizes(wheel, tmp_path):
         "import lang2sym, sys; from lang2sym import datasets, symbolize; "
         "assert lang2sym.__file__.startswith(sys.argv[1]), lang2sym.__file__; "
         "df = datasets.load(); plan = datasets.load_floorplan('school'); "
+        "from lang2sym.realizer import realize; realize(['U', 'L'], rng=1); "
         "print(len(df), len(datasets.floorplan_names()), symbolize('take the second left').directions)"
     )
     # run from an empty directory with only the installed copy on the path (dependencies from this venv)

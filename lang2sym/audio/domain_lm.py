@@ -72,9 +72,10 @@ def _key() -> str:
     import pocketsphinx
 
     from lang2sym import __version__
+    from lang2sym.realizer.lexicon import LEXICON_FILE
 
     digest = hashlib.sha256()
-    lexicon = resources.files("lang2sym").joinpath("realizer_lexicon.json").read_bytes()
+    lexicon = LEXICON_FILE.read_bytes()
     for part in (__version__, str(RECIPE), str(SENTENCES), getattr(pocketsphinx, "__version__", "")):
         digest.update(part.encode() + b"\0")
     digest.update(lexicon)

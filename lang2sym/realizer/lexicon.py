@@ -1,7 +1,7 @@
 """The realizer's words: ordinals, fillers, editing terms, hedges, boosters, connectives, place-name forms.
 
-They are data (``lang2sym/realizer_lexicon.json``), read once at import; lists become tuples (nested lists
-nested tuples), the form the realizer indexes and ``random.choice`` draws from.
+They are data (``lang2sym/realizer/data/lexicon.json``), read once at import; lists become tuples (nested
+lists nested tuples), the form the realizer indexes and ``random.choice`` draws from.
 """
 
 from __future__ import annotations
@@ -10,8 +10,8 @@ import json
 from importlib import resources
 from importlib.resources.abc import Traversable
 
-#: The lexicon file. (It stays beside the package for now: lang2sym.audio.domain_lm hashes it by this path.)
-LEXICON_FILE: Traversable = resources.files("lang2sym").joinpath("realizer_lexicon.json")
+#: The lexicon file (lang2sym.audio.domain_lm also hashes it: its language model is built from these words).
+LEXICON_FILE: Traversable = resources.files("lang2sym.realizer").joinpath("data", "lexicon.json")
 
 
 def _tuples(items: list) -> tuple:
