@@ -20,7 +20,7 @@ _EXPORTS = {
     "Symbolizer": "pipeline",
     "build_pipeline": "pipeline",
     "MAX_CHARS": "pipeline",
-    "TrustConfig": "config",
+    "TrustConfig": "trust",
     "Guidance": "guidance",
     "Symbol": "guidance",
     "Cue": "guidance",
@@ -35,11 +35,11 @@ __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:  # pragma: no cover
     from .audio import analyze_audio
-    from .config import TrustConfig
     from .floorplan import FloorPlan
     from .guidance import Cue, Guidance, Landmark, Symbol
     from .pipeline import MAX_CHARS, Symbolizer, build_pipeline, symbolize
     from .rules import Rule, RuleError, RuleSet
+    from .trust import TrustConfig
 
 
 def __getattr__(name: str):

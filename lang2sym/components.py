@@ -21,7 +21,6 @@ from spacy.scorer import Scorer
 from spacy.util import registry
 
 from . import extensions
-from .config import TrustConfig
 from .disfluency.hesitation import HesitationDetector
 from .disfluency.repair import RepairDetector
 from .disfluency.uncertainty import UncertaintyDetector
@@ -30,6 +29,7 @@ from .rule_store import RuleStore, store_of
 from .rules import Rule, RuleSet
 from .symbolizer.component import GuidanceBuilder
 from .tokenizer import create_tokenizer  # noqa: F401  (registers lang2sym.Tokenizer.v1)
+from .trust import TrustConfig
 
 extensions.register()
 PIPE_NAMES = ("lang2sym_hesitation", "lang2sym_repair", "lang2sym_uncertainty", "lang2sym_symbolizer")
@@ -37,7 +37,10 @@ PIPE_NAMES = ("lang2sym_hesitation", "lang2sym_repair", "lang2sym_uncertainty", 
 
 @registry.misc("lang2sym.TrustConfig.v1")
 def make_trust_config(
-    a_hes: float = 0.5, a_rep: float = 0.75, a_unc: float = 0.5, min_pause_s: float = 0.5
+    a_hes: float = TrustConfig.a_hes,
+    a_rep: float = TrustConfig.a_rep,
+    a_unc: float = TrustConfig.a_unc,
+    min_pause_s: float = TrustConfig.min_pause_s,
 ) -> TrustConfig:
     """A :class:`TrustConfig` from the config:
     ``trust = {"@misc": "lang2sym.TrustConfig.v1", "a_hes": 0.5}``."""

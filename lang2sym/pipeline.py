@@ -11,9 +11,9 @@ from itertools import islice
 from pathlib import Path
 
 from ._spacy import import_spacy
-from .config import TrustConfig
 from .guidance import Guidance
 from .rules import RuleSet
+from .trust import TrustConfig
 
 #: Longest text accepted, in characters. Guidance is a few sentences; a longer text is almost surely a whole
 #: transcript pasted by mistake, and refusing it keeps batch jobs from stalling on it.

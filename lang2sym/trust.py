@@ -1,17 +1,55 @@
-"""The human trust metric (spec sections 2-3): per-symbol confidence from the cue categories, tau_h, and the
-gold labels the dataset stores (per-symbol confidences from gold cues, tau_h rounded to 4 decimals)."""
+"""Trust (spec sections 2-3): the affect values and the pause threshold (:class:`TrustConfig`), the cue
+categories, the per-symbol confidence product, tau_h, and the gold labels the dataset stores (per-symbol
+confidences from gold cues, tau_h rounded to 4 decimals). The affect defaults live here only."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass
 
-from .config import CUE_CATEGORY, TrustConfig
-
+#: Cue types as they appear in output, and the affect category each one multiplies by.
+CUE_CATEGORY = {"hesitation": "hes", "repair": "rep", "repetition": "rep", "uncertainty": "unc"}
 #: The cue types of the output and the dataset, in the order of ``CUE_CATEGORY``.
 CUE_TYPES = tuple(CUE_CATEGORY)
 #: Two confidences closer than this are equal (a product of affects computed in another order differs in the
 #: last bits).
 CONFIDENCE_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class TrustConfig:
+    """Affect values (spec section 2) and the minimum silent pause that counts as hesitation.
+
+    Each value must lie in (0, 1]: a cue can only lower confidence, and never to zero.
+    """
+
+    a_hes: float = 0.5
+    a_rep: float = 0.75
+    a_unc: float = 0.5
+    min_pause_s: float = 0.5
+
+    def __post_init__(self) -> None:
+        for name in ("a_hes", "a_rep", "a_unc"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value <= 1:
+                raise ValueError(f"TrustConfig.{name} must be a number in (0, 1], got {value!r}")
+        if (
+            isinstance(self.min_pause_s, bool)
+            or not isinstance(self.min_pause_s, int | float)
+            or self.min_pause_s < 0
+        ):
+            raise ValueError(f"TrustConfig.min_pause_s must be a number >= 0, got {self.min_pause_s!r}")
+
+    def affect(self, cue_type: str) -> float:
+        """The multiplier of one cue type (repair and repetition share A_rep)."""
+        try:
+            return getattr(self, "a_" + CUE_CATEGORY[cue_type])
+        except KeyError:
+            raise ValueError(f"unknown cue type {cue_type!r}; known: {', '.join(CUE_CATEGORY)}") from None
+
+    def to_dict(self) -> dict[str, float]:
+        """The four values by field name (what the spaCy config section ``lang2sym.TrustConfig.v1`` takes)."""
+        return asdict(self)
 
 
 def symbol_confidence(cue_types: Iterable[str], config: TrustConfig | None = None) -> float:

@@ -9,7 +9,7 @@ import pytest
 from dataset_fixtures import GRID, SPLITS, by_id, good_entries, write_dataset
 
 from lang2sym import datasets as ds
-from lang2sym.config import TrustConfig
+from lang2sym.trust import TrustConfig
 
 
 def test_good_fixture_has_no_problem(tmp_path):

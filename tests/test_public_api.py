@@ -39,6 +39,7 @@ PUBLIC = {
         "ExecutionError FloorPlan FloorPlanError HEADINGS Route SYMBOLS map_to_symbols relative_symbol turn"
     ),
     "lang2sym.trust": "CUE_CATEGORY TrustConfig symbol_confidence tau_h",
+    "lang2sym.config": "CUE_CATEGORY TrustConfig",
     "lang2sym.io": "Terminated atomic_write replaced_atomically",
     "lang2sym.jsonl": "file_lines json_error json_objects split_lines",
     "lang2sym.textfile": "CHUNK TextFile TextFileError open_text",
@@ -80,6 +81,9 @@ MOVED = {
     "lang2sym.datasets.stats": "lang2sym.datasets.statistics.stats",
     "lang2sym.datasets.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
     "lang2sym.realizer.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
+    "lang2sym.config.TrustConfig": "lang2sym.trust.TrustConfig",
+    "lang2sym.config.CUE_CATEGORY": "lang2sym.trust.CUE_CATEGORY",
+    "lang2sym.TrustConfig": "lang2sym.trust.TrustConfig",
 }
 
 #: command -> its arguments and options (as typed on the command line)
@@ -142,8 +146,7 @@ def test_moved_name_is_the_same_object_at_its_old_path(old, new):
 
 
 def test_cue_types_are_the_cue_categories():
-    from lang2sym.config import CUE_CATEGORY
-    from lang2sym.trust import CUE_TYPES
+    from lang2sym.trust import CUE_CATEGORY, CUE_TYPES
 
     assert CUE_TYPES == tuple(CUE_CATEGORY) == ("hesitation", "repair", "repetition", "uncertainty")
 

@@ -13,11 +13,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner, Result
 
-from lang2sym.config import TrustConfig
 from lang2sym.datasets import STYLES, validate
 from lang2sym.floorplan import SYMBOLS, FloorPlan
 from lang2sym.realizer import VOICES, CuePlan, realize
 from lang2sym.realizer.templates import TEMPLATE_STYLES
+from lang2sym.trust import TrustConfig
 
 FILLERS = {"uh", "uhh", "um", "umm", "er", "err", "erm", "hmm", "mm", "ah", "eh"}
 AFFECT = {"hesitation": 0.5, "repair": 0.75, "repetition": 0.75, "uncertainty": 0.5}

@@ -21,9 +21,9 @@ from .types import AudioError, AudioInfo, AudioRequest
 from .words_json import check_fits, read_words
 
 if TYPE_CHECKING:  # pragma: no cover
-    from lang2sym.config import TrustConfig
     from lang2sym.guidance import Guidance
     from lang2sym.pipeline import Symbolizer
+    from lang2sym.trust import TrustConfig
 
 #: How far (s) a pause may reach into the neighbouring words: decoder timings are good to a frame or two,
 #: given timings (a recogniser's JSON) can be off by a syllable.
@@ -41,7 +41,7 @@ def analyze_audio(
     recognised. ``config`` sets the affect values and ``min_pause_s``. Raises :class:`AudioError`, naming the
     input, for audio or timings that cannot be used.
     """
-    from lang2sym.config import TrustConfig
+    from lang2sym.trust import TrustConfig
 
     return analyze(_symbolizer(config or TrustConfig()), AudioRequest(source, transcript, words))
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 from spacy.tokens import Doc
 
 from .. import extensions
-from ..config import TrustConfig
 from ..features import TokenFeatures, features
 from ..lexicon import ALPHA, BIT, PUNCT, SPACE, Lexicon
+from ..trust import TrustConfig
 from .base import RawCue
 
 FILLER = BIT["filler"]

@@ -23,9 +23,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Literal
 
-from lang2sym.config import TrustConfig
 from lang2sym.sim.profiles import Profile
 from lang2sym.sim.world import Walker, World, WorldConfig, spawn_walker
+from lang2sym.trust import TrustConfig
 
 HearingMode = Literal["symbolizer", "true"]
 HEARING_MODES = ("symbolizer", "true")

@@ -9,7 +9,6 @@ from typing import Any, Literal
 import gymnasium as gym
 import numpy as np
 
-from lang2sym.config import TrustConfig
 from lang2sym.floorplan import HEADINGS, FloorPlan
 from lang2sym.sim.bystanders import Bystander, Hearing, HearingMode, spawn_bystanders
 from lang2sym.sim.profiles import Profile, get_profile
@@ -17,6 +16,7 @@ from lang2sym.sim.rewards import RewardConfig, arrival_rewards, interaction_rewa
 from lang2sym.sim.scenarios import n_gmin, span, start_choices, worlds_for
 from lang2sym.sim.spaces import CORRIDOR_BRANCHES, N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, ObsLayout
 from lang2sym.sim.world import QUARTER_TURNS, WorldConfig
+from lang2sym.trust import TrustConfig
 
 MODES = ("paper", "gated")
 #: D_h is observed in units of D_H_SCALE * ask_radius (clipped to 1), so "at hand" is D_h <= 1 / D_H_SCALE.

@@ -16,12 +16,11 @@ from functools import cached_property
 from itertools import accumulate
 
 from ..categories import SCOPE_DEFAULTS, Scope
-from ..config import TrustConfig
 from ..disfluency.base import RawCue, RawRepair
 from ..features import TokenFeatures, first_from, last_before
 from ..guidance import Cue, Guidance, Landmark, Symbol
 from ..lexicon import PUNCT, SPACE, Lexicon
-from ..trust import symbol_confidence, tau_h
+from ..trust import TrustConfig, symbol_confidence, tau_h
 from .segments import Phrase
 
 

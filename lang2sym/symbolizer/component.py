@@ -7,10 +7,10 @@ import re
 from spacy.tokens import Doc, Span
 
 from .. import extensions
-from ..config import TrustConfig
 from ..disfluency.base import RawCue, covered
 from ..features import TokenFeatures, features
 from ..lexicon import BIT, SPACE, Lexicon
+from ..trust import TrustConfig
 from .assemble import Assembler
 from .parser import DirectionParser
 
