@@ -15,7 +15,8 @@ APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 # which newer typer no longer installs: hence numpy<2, pandas<3 (pandas 3 needs numpy 2) and click.
 SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
-LOW_TESTS := tests/test_components.py tests/test_spacy_native.py tests/test_golden.py tests/test_rule_scope.py tests/test_api.py
+LOW_TESTS := tests/pipeline/test_components.py tests/pipeline/test_spacy_native.py tests/symbolizer/test_golden.py \
+  tests/pipeline/test_rule_scope.py tests/symbolizer/test_api.py
 
 .PHONY: demo test test-spacy-lowest lint bench sim-results system-deps clean
 

@@ -1,8 +1,8 @@
 """The figures of the datasheet (``docs/dataset.md``), computed from the data so that the page cannot drift.
 
 The page holds the output of :func:`composition` between two markers; ``python -m lang2sym.datasheet
-docs/dataset.md`` rewrites that block in place, and ``tests/test_docs_figures.py`` fails when the page and the
-data disagree.
+docs/dataset.md`` rewrites that block in place, and ``tests/package/test_docs_figures.py`` fails when the page
+and the data disagree.
 """
 
 from __future__ import annotations

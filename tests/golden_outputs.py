@@ -1,6 +1,6 @@
 """The golden output of the symbolizer: ``Guidance.to_dict()`` for every dataset entry, every line of the
 bundled example guidance and every line of the public evaluation corpora, recorded before a refactor so that
-the refactor can prove it changes nothing (``tests/test_golden.py``).
+the refactor can prove it changes nothing (``tests/symbolizer/test_golden.py``).
 
     python tests/golden_outputs.py record      # rewrite tests/golden/guidance.jsonl.gz from the current code
 
@@ -14,14 +14,14 @@ from __future__ import annotations
 import gzip
 import hashlib
 import json
-import os
 import sys
 from collections.abc import Iterator
 from pathlib import Path
 
+from eval_corpora import EVAL
+
 ROOT = Path(__file__).parents[1]
 GOLDEN = Path(__file__).parent / "golden" / "guidance.jsonl.gz"
-EVAL = Path(os.environ.get("LANG2SYM_EVAL_DIR") or ROOT / ".." / "shared" / "eval")
 #: corpus files under EVAL and the field holding their text
 CORPORA = {
     "disfluency/disflqa.jsonl": "disfluent",

@@ -8,18 +8,15 @@ slice minus 0.01: raise them when the detectors improve.
 """
 
 import json
-import os
-from pathlib import Path
 
 import pytest
+from eval_corpora import EVAL, corpus
 from lang2sym.cli.eval_cmd import eval_app
 from typer.testing import CliRunner
 
 from lang2sym.evaluation import CorpusError, ami, disflqa, routes
 from lang2sym.evaluation.metrics import PRF, normalize, removed_word_prf, removed_words, span_prf, words
 
-EVAL = Path(os.environ.get("LANG2SYM_EVAL_DIR") or Path(__file__).parents[1] / ".." / "shared" / "eval")
-REQUIRE_CORPORA = os.environ.get("LANG2SYM_REQUIRE_EVAL") == "1"
 SLICE = 150  # first lines of each corpus file
 MARGIN = 0.01
 CORPUS_FILES = [
@@ -30,22 +27,6 @@ CORPUS_FILES = [
     "routes/maptask.jsonl",
     "routes/scout.jsonl",
 ]
-
-
-def corpus(*names: str) -> list[Path]:
-    """The corpus files ``names`` (paths under EVAL); skip the test when one is missing, or fail under
-    ``LANG2SYM_REQUIRE_EVAL=1``."""
-    missing = [name for name in names if not (EVAL / name).is_file()]
-    if missing:
-        reason = (
-            f"public evaluation corpora missing: {', '.join(str(EVAL / m) for m in missing)}. They are the "
-            "shared/eval folder beside the repository (see docs/evaluation.md); set LANG2SYM_EVAL_DIR to the "
-            "folder holding disfluency/ and routes/"
-        )
-        if REQUIRE_CORPORA:
-            pytest.fail(reason + " (LANG2SYM_REQUIRE_EVAL=1: a missing corpus is a failure)")
-        pytest.skip(reason)
-    return [EVAL / name for name in names]
 
 
 # -- metrics -------------------------------------------------------------------------------------------

@@ -9,8 +9,8 @@ import json
 from collections import defaultdict
 
 import pytest
+from eval_corpora import corpus
 from golden_outputs import CORPORA, corpus_inputs, load, outputs, own_inputs
-from test_evaluation import corpus
 
 
 @pytest.fixture(scope="module")

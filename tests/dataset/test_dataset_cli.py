@@ -164,7 +164,7 @@ def test_module_import_stays_light():
         f"import sys; import {dataset_cmd.__name__}; "
         "print([m for m in ('pandas', 'matplotlib', 'spacy') if m in sys.modules])"
     )
-    source_root = Path(__file__).resolve().parent.parent
+    source_root = Path(__file__).resolve().parents[2]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(source_root), os.environ.get("PYTHONPATH", "")])}
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
     assert done.stdout.strip() == "[]"

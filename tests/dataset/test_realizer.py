@@ -300,7 +300,7 @@ def test_template_styles_are_the_dataset_styles():
 
 def test_the_shipped_template_file_regenerates_byte_for_byte(tmp_path):
     """datasets/guidance/template.jsonl is what `lang2sym dataset generate --n 1700 --seed 7` writes."""
-    shipped = Path(__file__).resolve().parent.parent / "datasets" / "guidance" / "template.jsonl"
+    shipped = Path(__file__).resolve().parents[2] / "datasets" / "guidance" / "template.jsonl"
     out = tmp_path / "template.jsonl"
     result = _generate("--n", 1700, "--seed", 7, "--out", out)
     assert result.exit_code == 0, result.output

@@ -14,7 +14,7 @@ from lang2sym import datasets
 from lang2sym.datasheet import BEGIN, END, composition, generated_block
 from lang2sym.rules import _SCHEMA
 
-ROOT = Path(__file__).parents[1]
+ROOT = Path(__file__).parents[2]
 
 
 @pytest.fixture(scope="module")
