@@ -123,7 +123,7 @@ def _pipeline(sentencizer: str):
 
 @pytest.mark.parametrize("sentencizer", ["none", "first", "after", "between"])
 def test_same_result_in_any_pipeline(symbolizer, sentencizer):
-    from test_spec_examples import EXAMPLES
+    from spec_examples import EXAMPLES
 
     from lang2sym.datasets import iter_entries
 
