@@ -107,17 +107,13 @@ def fmt(values: list, scale: float = 1.0, digits: int = 1) -> str:
 
 # -- plots ---------------------------------------------------------------------------------------------------
 def save(fig, out: Path) -> None:
-    import io
-
     import matplotlib.pyplot as plt
 
-    from lang2sym.sim.runs import write_bytes
+    from lang2sym.io import save_figure
 
     fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=100)
+    save_figure(fig, out, dpi=100)
     plt.close(fig)
-    write_bytes(out, buffer.getvalue())
 
 
 def curve(run_dir: Path, log: str, key: str, grid, window: int = 200):

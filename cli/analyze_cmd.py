@@ -139,6 +139,8 @@ def _plot(guidance, file: str, path: Path) -> None:
 
     try:
         plot_guidance(guidance, load_audio(file).samples, path)
+    except ValueError as exc:  # an image format matplotlib cannot write
+        fail(f"--plot {path}: {exc}")
     except OSError as exc:
         fail(f"--plot {path}: cannot write: {exc.strerror or exc}")
 

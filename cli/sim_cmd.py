@@ -162,4 +162,8 @@ def plot_command(
         plot_run(run, out, window)
     except RunError as exc:
         fail(str(exc))
+    except ValueError as exc:  # an image format matplotlib cannot write
+        fail(f"--out {out}: {exc}")
+    except OSError as exc:
+        fail(f"--out {out}: cannot write: {exc.strerror or exc}")
     typer.echo(f"wrote {out}")

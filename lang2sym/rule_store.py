@@ -13,6 +13,7 @@ import json
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
+from .io import atomic_write
 from .lexicon import Lexicon
 from .rules import Rule, RuleError, RuleSet, parse_lines
 
@@ -78,7 +79,8 @@ class RuleStore:
         if owner is None:
             self.rules.to_disk(folder / RULES_FILE)
         else:
-            (folder / POINTER_FILE).write_text(json.dumps({"rules_in": owner}) + "\n", encoding="utf-8")
+            with atomic_write(folder / POINTER_FILE) as out:
+                out.write(json.dumps({"rules_in": owner}) + "\n")
 
     def load(self, folder: Path) -> None:
         """Read the rules saved by :meth:`save` into ``folder`` (or into the folder its pointer names)."""

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+from lang2sym.io import save_figure
+
 from .pauses import HOP_S, WINDOW_S, energy
 from .reading import RATE
 
@@ -110,7 +112,7 @@ def plot_guidance(guidance, samples: np.ndarray, path: str | Path) -> None:
     track.set_ylabel("symbols\n(confidence)")
     track.set_xlabel("time (s)")
     track.set_xlim(0, audio.duration_s)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 

@@ -3,12 +3,12 @@
 
 from __future__ import annotations
 
-import io
 import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from lang2sym.sim.runs import RANDOM_LOG, TRAINING_LOG, read_config, read_log, write_bytes
+from lang2sym.io import save_figure
+from lang2sym.sim.runs import RANDOM_LOG, TRAINING_LOG, read_config, read_log
 
 
 def rolling(values: Sequence[float], window: int) -> list[float]:
@@ -53,8 +53,8 @@ def plot_run(run_dir: str | os.PathLike, out: str | os.PathLike, window: int = 2
         f"{config['profile']}, mode {config['mode']}, hearing {config['hearing']}, seed {config.get('seed')}"
     )
     fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format=Path(out).suffix.lstrip(".") or "png", dpi=110)
-    plt.close(fig)
-    write_bytes(out, buffer.getvalue())
+    try:
+        save_figure(fig, out, dpi=110)
+    finally:
+        plt.close(fig)
     return Path(out)

@@ -313,3 +313,19 @@ def test_analyze_help_does_not_import_heavy_modules():
     )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert "--transcript" in run.stdout and run.stderr.strip().splitlines()[-1] == "[]"
+
+
+def test_cli_plot_is_written_atomically_and_a_bad_format_is_exit_2(tmp_path):
+    pytest.importorskip("matplotlib")
+    good = tmp_path / "good.wav"
+    sf.write(good, _speechlike(1.0), RATE)
+    (tmp_path / "w.json").write_text(json.dumps([{"word": "left", "start": 0.1, "end": 0.9}]))
+    picture = tmp_path / "plot.png"
+    picture.write_bytes(b"old")
+    run = _cli(str(good), "--words", str(tmp_path / "w.json"), "--plot", str(picture))
+    assert run.returncode == 0, run.stderr
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    run = _cli(str(good), "--words", str(tmp_path / "w.json"), "--plot", str(tmp_path / "plot.xyz"))
+    assert run.returncode == 2 and "Traceback" not in run.stderr
+    assert f"--plot {tmp_path / 'plot.xyz'}: cannot write 'xyz' images" in run.stderr
+    assert sorted(os.listdir(tmp_path)) == ["good.wav", "plot.png", "w.json"]  # no temporary file left

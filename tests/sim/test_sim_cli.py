@@ -111,6 +111,13 @@ def test_plot_draws_a_png(run_dir, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["curves.png"]  # no temporary file left
 
 
+def test_plot_in_a_format_matplotlib_cannot_write_is_exit_2(run_dir, tmp_path):
+    out = tmp_path / "curves.xyz"
+    result = sim("plot", str(run_dir), "--out", str(out))
+    assert result.exit_code == 2 and f"--out {out}: cannot write 'xyz' images" in result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize(
     "args, message",
     [
