@@ -9,6 +9,8 @@ See docs/evaluation.md for what each figure means.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
+from importlib import import_module
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -75,17 +77,25 @@ def _crash_lines(crashes: list[tuple[str, str]]) -> list[str]:
     return [f"crash: {item}: {error}" for item, error in crashes]
 
 
-@eval_app.command()
-def disflqa(
-    data: DataOption = None,
-    as_json: JsonOption = False,
-    failures: FailuresOption = 0,
-    limit: LimitOption = None,
-) -> None:
-    """Disfl-QA: fluent_text against the fluent question, and the do-nothing baseline."""
-    from lang2sym.evaluation import disflqa as module
+def _corpus_command(name: str, help_text: str, lines_of: Callable[[Any, Any], list[str]]) -> None:
+    """Register ``lang2sym eval NAME``: load the corpus of ``lang2sym.evaluation.NAME``, score the default
+    Symbolizer, print ``lines_of(module, report)`` (or the JSON report); exit 1 if a text crashed it."""
 
-    report = _report(module, data, limit, failures)
+    def command(
+        data: DataOption = None,
+        as_json: JsonOption = False,
+        failures: FailuresOption = 0,
+        limit: LimitOption = None,
+    ) -> None:
+        module = import_module(f"lang2sym.evaluation.{name}")
+        report = _report(module, data, limit, failures)
+        _emit(report, as_json, [] if as_json else lines_of(module, report))
+
+    command.__doc__ = help_text
+    eval_app.command(name)(command)
+
+
+def _disflqa_lines(module: Any, report: Any) -> list[str]:
     r, b = report.removed, report.baseline_removed
     lines = [
         f"Disfl-QA: {report.n} questions scored, {report.skipped} source artefact(s) skipped, "
@@ -99,20 +109,10 @@ def disflqa(
     ]
     for f in report.failures:
         lines += ["", f"[{f.id}] {f.disfluent}", f"  gold: {f.gold}", f"  ours: {f.predicted}"]
-    _emit(report, as_json, lines)
+    return lines
 
 
-@eval_app.command()
-def ami(
-    data: DataOption = None,
-    as_json: JsonOption = False,
-    failures: FailuresOption = 0,
-    limit: LimitOption = None,
-) -> None:
-    """AMI: P/R/F1 of hesitation spans and of repetition and correction reparanda."""
-    from lang2sym.evaluation import ami as module
-
-    report = _report(module, data, limit, failures)
+def _ami_lines(module: Any, report: Any) -> list[str]:
     lines = [
         f"AMI: {report.n} dialogue acts, {len(report.crashes)} crashes (spans match when they overlap)",
         f"{'':<12}  {'precision':>9}  {'recall':>6}  {'F1':>6}  {'gold':>6}  {'ours':>6}",
@@ -124,20 +124,10 @@ def ami(
     ]
     for e in report.errors:
         lines += ["", f"[{e.id}] {e.kind} {e.error}: {e.span!r}", f"  {e.text}"]
-    _emit(report, as_json, lines)
+    return lines
 
 
-@eval_app.command()
-def routes(
-    data: DataOption = None,
-    as_json: JsonOption = False,
-    failures: FailuresOption = 0,
-    limit: LimitOption = None,
-) -> None:
-    """Route instructions (R2R, Map Task, SCOUT): symbols, cues, crashes, throughput, pause marks."""
-    from lang2sym.evaluation import routes as module
-
-    report = _report(module, data, limit, failures)
+def _routes_lines(module: Any, report: Any) -> list[str]:
     rows = {**report.sources, "all": report.total}
     lines = [
         f"Routes: {report.total.n} instructions, {len(report.crashes)} crashes, "
@@ -159,4 +149,19 @@ def routes(
     ]
     for f in report.failures:
         lines += ["", f"[{f['id']}] {f['problem']}", f"  {f['text']}"]
-    _emit(report, as_json, lines)
+    return lines
+
+
+_corpus_command(
+    "disflqa",
+    "Disfl-QA: fluent_text against the fluent question, and the do-nothing baseline.",
+    _disflqa_lines,
+)
+_corpus_command(
+    "ami", "AMI: P/R/F1 of hesitation spans and of repetition and correction reparanda.", _ami_lines
+)
+_corpus_command(
+    "routes",
+    "Route instructions (R2R, Map Task, SCOUT): symbols, cues, crashes, throughput, pause marks.",
+    _routes_lines,
+)
