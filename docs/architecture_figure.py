@@ -129,9 +129,13 @@ def draw(out: Path) -> None:
         if label:
             mx, my = (start[0] + end[0]) / 2, (start[1] + end[1]) / 2
             upright = abs(end[1] - start[1]) > abs(end[0] - start[0])
+            # beside a steep arrow, on the side away from the boxes it runs past
+            left = upright and (end[0] - start[0]) * (end[1] - start[1]) > 0
             ax.text(
-                mx + (0.12 if upright else 0), my + (0 if upright else 0.22 if lift >= 0 else -0.22), label,
-                ha="left" if upright else "center", va="center", fontsize=8, style="italic", color="#224",
+                mx + (0 if not upright else -0.12 if left else 0.12),
+                my + (0 if upright else 0.22 if lift >= 0 else -0.22), label,
+                ha="center" if not upright else "right" if left else "left", va="center",
+                fontsize=8, style="italic", color="#224",
                 bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5},
             )  # fmt: skip
     base = -(len(ROW_NAMES) - 1) * dy - 0.95
