@@ -21,7 +21,8 @@ from lang2sym.trust import TrustConfig
 MODES = ("paper", "gated")
 #: D_h is observed in units of D_H_SCALE * ask_radius (clipped to 1), so "at hand" is D_h <= 1 / D_H_SCALE.
 D_H_SCALE = 4.0
-_MOVE_TURNS = tuple(QUARTER_TURNS[m.name] for m in Move if m != Move.I)  # clockwise quarter turns of L R U D
+#: Clockwise quarter turns of the moves L, R, U, D.
+MOVE_TURNS = tuple(QUARTER_TURNS[m.name] for m in Move if m != Move.I)
 _MOVE_NAMES = tuple(m.name for m in Move)
 
 
@@ -150,7 +151,7 @@ class TrustNavEnv(gym.Env):
         self.start, self.heading, self.target = choices[rng.randrange(len(choices))]
         self.n_gmin = n_gmin(world, self.start, self.heading, self.target)
         self.span = span(world)
-        self._behind = -1
+        self.behind = -1  # the node last left: in a corridor, the end behind the robot
         self.node, self.ahead = self.start, -1  # at a node: node >= 0; in a corridor: node = -1, ahead >= 0
         self.x, self.y = world.pos[self.start]
         self.t = 0.0
@@ -213,7 +214,7 @@ class TrustNavEnv(gym.Env):
                 event, reached, r_s, why["r_s"] = self._decide(move, tau_r, info)
             else:
                 if move == Move.D:  # turn back in the corridor: the guidance was for the gateway ahead
-                    self.ahead, self._behind = self._behind, self.ahead
+                    self.ahead, self.behind = self.behind, self.ahead
                     self.heading = (self.heading + 2) % 4
                     self.drop_guidance()
                 info["move"] = "D" if move == Move.D else "carry on"
@@ -247,7 +248,7 @@ class TrustNavEnv(gym.Env):
         current = SYMBOL_MOVE[self.symbols[self.ptr]] if guided else -1
         if self.mode == "gated" and guided and self.tau[self.ptr] >= tau_r:
             move = current
-        direction = (self.heading + _MOVE_TURNS[move]) % 4
+        direction = (self.heading + MOVE_TURNS[move]) % 4
         nxt = world.next_node[node][direction]
         followed = guided and move == current
         info["move"] = _MOVE_NAMES[move]
@@ -271,7 +272,7 @@ class TrustNavEnv(gym.Env):
         elif guided:
             self.drop_guidance()
         self.heading = direction
-        self._behind = node
+        self.behind = node
         event, reached = self._travel(nxt)
         return event, reached, r_s, why
 
@@ -301,7 +302,7 @@ class TrustNavEnv(gym.Env):
             self.y += vy * (first - self.t)
             self.t = first
             if self.node >= 0:
-                self._behind = self.node
+                self.behind = self.node
             self.node, self.ahead = -1, to
             self.met[who] = True
             return "meeting", False
@@ -396,22 +397,3 @@ class TrustNavEnv(gym.Env):
             f"guidance {guidance} | N_G {self.n_g}/{self.n_gmin} N_I {self.n_i} events {self.events}"
             f"/{self.max_events} | nearest bystander {self.d_h:.1f} m"
         )
-
-    # helpers for baseline policies (they may look at the map: the oracle does)
-    def branch_open(self, move: int) -> bool:
-        """Whether ``move`` (L, R, U, D) has a corridor from here (mid-corridor: U and D do)."""
-        if self.node < 0:
-            return move in (Move.U, Move.D)
-        return self.world.next_node[self.node][(self.heading + _MOVE_TURNS[move]) % 4] >= 0
-
-    def shortest_move(self) -> Move:
-        """The move on a shortest path to the target from here (mid-corridor: U, or D to turn back)."""
-        w, target = self.world, self.target
-        if self.node < 0:
-            return Move.D if w.hops[self._behind][target] < w.hops[self.ahead][target] else Move.U
-        row, best, choice = w.next_node[self.node], math.inf, Move.U
-        for m in (Move.U, Move.L, Move.R, Move.D):
-            nxt = row[(self.heading + _MOVE_TURNS[m]) % 4]
-            if nxt >= 0 and w.hops[nxt][target] < best:
-                best, choice = w.hops[nxt][target], m
-        return choice

@@ -14,10 +14,11 @@ oracle reads the map.
 
 from __future__ import annotations
 
+import math
 import random
 from typing import Protocol
 
-from lang2sym.sim.env import TrustNavEnv
+from lang2sym.sim.env import MOVE_TURNS, TrustNavEnv
 from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, Move, encode_action
 
 BASELINES = ("random", "gullible", "skeptical", "oracle")
@@ -59,7 +60,7 @@ class ThresholdPolicy:
         return encode_action(self._explore(env), self.tau_r)
 
     def _explore(self, env: TrustNavEnv) -> Move:
-        open_moves = [m for m in (Move.L, Move.R, Move.U) if env.branch_open(m)]
+        open_moves = [m for m in (Move.L, Move.R, Move.U) if branch_open(env, m)]
         return open_moves[self.rng.randrange(len(open_moves))] if open_moves else Move.D
 
 
@@ -69,7 +70,27 @@ class OraclePolicy:
     name = "oracle"
 
     def act(self, obs, env: TrustNavEnv) -> int:
-        return encode_action(env.shortest_move(), 0.9)
+        return encode_action(shortest_move(env), 0.9)
+
+
+def branch_open(env: TrustNavEnv, move: int) -> bool:
+    """Whether ``move`` (L, R, U, D) has a corridor from where the robot is (mid-corridor: U and D do)."""
+    if env.node < 0:
+        return move in (Move.U, Move.D)
+    return env.world.next_node[env.node][(env.heading + MOVE_TURNS[move]) % 4] >= 0
+
+
+def shortest_move(env: TrustNavEnv) -> Move:
+    """The move on a shortest path to the target (mid-corridor: U, or D to turn back); the oracle's map."""
+    w, target = env.world, env.target
+    if env.node < 0:
+        return Move.D if w.hops[env.behind][target] < w.hops[env.ahead][target] else Move.U
+    row, best, choice = w.next_node[env.node], math.inf, Move.U
+    for m in (Move.U, Move.L, Move.R, Move.D):
+        nxt = row[(env.heading + MOVE_TURNS[m]) % 4]
+        if nxt >= 0 and w.hops[nxt][target] < best:
+            best, choice = w.hops[nxt][target], m
+    return choice
 
 
 def make_policy(name: str, seed: int = 0) -> Policy:
