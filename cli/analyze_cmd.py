@@ -12,6 +12,8 @@ from typing import IO, Annotated, Any
 
 import typer
 
+from lang2sym.trust import TrustConfig
+
 from .batch import dumps, output_record
 from .errors import fail
 from .output import output_stream, progress, summary
@@ -54,7 +56,7 @@ def analyze_command(
     min_pause: Annotated[
         float,
         typer.Option("--min-pause", help="Shortest silence (s) between words that counts as hesitation."),
-    ] = 0.5,
+    ] = TrustConfig.min_pause_s,
     plot: Annotated[
         Path | None,
         typer.Option("--plot", help="For one FILE: draw waveform, words, pauses and symbols (PNG)."),
@@ -103,11 +105,10 @@ def _read_transcript(path: Path) -> str:
         return path.read_text(encoding="utf-8").strip()
     except (OSError, UnicodeDecodeError) as exc:
         fail(f"--transcript-file {path}: cannot read: {getattr(exc, 'strerror', None) or exc}")
-    raise AssertionError  # unreachable: _fail raises
+    raise AssertionError  # unreachable: fail raises
 
 
 def _symbolizer(min_pause: float):
-    from lang2sym.config import TrustConfig
     from lang2sym.pipeline import Symbolizer
 
     try:
@@ -138,6 +139,8 @@ def _plot(guidance, file: str, path: Path) -> None:
 
     try:
         plot_guidance(guidance, load_audio(file).samples, path)
+    except ValueError as exc:  # an image format matplotlib cannot write
+        fail(f"--plot {path}: {exc}")
     except OSError as exc:
         fail(f"--plot {path}: cannot write: {exc.strerror or exc}")
 
