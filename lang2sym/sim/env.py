@@ -245,8 +245,7 @@ class TrustNavEnv(gym.Env):
         world, node = self.world, self.node
         guided = self.guided
         current = SYMBOL_MOVE[self.symbols[self.ptr]] if guided else -1
-        if self.mode == "gated" and guided and self.tau[self.ptr] >= tau_r:
-            move = current
+        move = self.executed_move(move, tau_r)
         direction = (self.heading + _MOVE_TURNS[move]) % 4
         nxt = world.next_node[node][direction]
         followed = guided and move == current
@@ -277,6 +276,17 @@ class TrustNavEnv(gym.Env):
 
     def drop_guidance(self) -> None:
         self.symbols, self.tau, self.ptr, self.following_star = (), (), 0, False
+
+    def executed_move(self, move: int, tau_r: float) -> int:
+        """The move ``step`` would execute for (move, tau_r) here: in mode gated, S[t] at a gateway where
+        tau_h[t] >= tau_r; in a corridor L, R and U all carry on (U); otherwise ``move``."""
+        if move == Move.I:
+            return move
+        if self.node < 0:
+            return Move.D if move == Move.D else Move.U
+        if self.mode == "gated" and self.guided and self.tau[self.ptr] >= tau_r:
+            return SYMBOL_MOVE[self.symbols[self.ptr]]
+        return move
 
     def _travel(self, to: int) -> tuple[str, bool]:
         """Move towards node ``to`` until arriving or meeting a bystander; (event, reached the target)."""

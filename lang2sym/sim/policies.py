@@ -17,8 +17,10 @@ from __future__ import annotations
 import random
 from typing import Protocol
 
+import numpy as np
+
 from lang2sym.sim.env import TrustNavEnv
-from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, Move, encode_action
+from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, encode_action
 
 BASELINES = ("random", "gullible", "skeptical", "oracle")
 
@@ -94,11 +96,41 @@ def make_policy(name: str, seed: int = 0) -> Policy:
 
 
 class LearnedPolicy:
-    """A trained model (anything with stable-baselines3's ``predict``), acting deterministically."""
+    """A trained model (stable-baselines3) acting deterministically.
 
-    def __init__(self, model, name: str = "learned", deterministic: bool = True):
-        self.model, self.name, self.deterministic = model, name, deterministic
+    ``decode="outcome"`` (the default) takes the most probable *executed* move: the probabilities of the 50
+    (move, tau_r) actions are summed by the move the env would execute for them (``executed_move``: in mode
+    paper the chosen move; in mode gated S[t] where tau_h[t] >= tau_r), then the most probable action with
+    that outcome is taken. ``decode="argmax"`` is SB3's ``predict(deterministic=True)``, the single most
+    probable action: with its probability spread over 10 tau_r levels, a move can lose to one of lower total
+    probability (docs/sim.md measures what that costs).
+    """
+
+    def __init__(self, model, name: str = "learned", decode: str = "outcome"):
+        if decode not in ("outcome", "argmax"):
+            raise ValueError(f"decode must be 'outcome' or 'argmax', got {decode!r}")
+        self.model, self.name, self.decode = model, name, decode
 
     def act(self, obs, env: TrustNavEnv) -> int:
-        action, _ = self.model.predict(obs, deterministic=self.deterministic)
-        return int(action)
+        if self.decode == "argmax":
+            action, _ = self.model.predict(obs, deterministic=True)
+            return int(action)
+        probs = action_probabilities(self.model, obs)
+        mass: dict[int, float] = {}
+        outcome = {}
+        for (move, level), p in np.ndenumerate(probs):
+            out = outcome[move, level] = env.executed_move(move, level / TAU_LEVELS)
+            mass[out] = mass.get(out, 0.0) + p
+        chosen = max(mass, key=mass.__getitem__)
+        move, level = max((a for a in outcome if outcome[a] == chosen), key=lambda a: probs[a])
+        return int(move) * TAU_LEVELS + int(level)
+
+
+def action_probabilities(model, obs) -> np.ndarray:
+    """P(move, level) under ``model``'s policy at ``obs``, as a (5, 10) array."""
+    import torch
+
+    policy = model.policy
+    with torch.no_grad():
+        dist = policy.get_distribution(policy.obs_to_tensor(obs)[0]).distribution
+        return dist.probs[0].cpu().numpy().reshape(len(Move), TAU_LEVELS)
