@@ -123,13 +123,27 @@ def spawn_bystanders(
     return out
 
 
-def cue_plan_for(confidence: float, profile: Profile):
-    """The ``CuePlan`` of a bystander whose mean confidence is ``confidence`` (rounded to CONFIDENCE_STEP):
-    each cue probability is the profile's gain times the unsureness 1 - confidence, capped at 1."""
+def cue_plan_for(confidence: float, profile: Profile, trust: TrustConfig | None = None):
+    """The ``CuePlan`` of a bystander whose mean confidence is ``confidence`` (rounded to CONFIDENCE_STEP).
+
+    Slips (repairs, repetitions) come at the profile's gains times the unsureness 1 - confidence. With
+    ``profile.cues == "calibrated"`` (the default) hesitations and hedges are then set so that a phrase's
+    expected heard confidence, through the affect values of ``trust`` (spec section 2), is the speaker's
+    confidence: hesitations first (a 75%-sure speaker hesitates before half the phrases), then hedges as well
+    below A_hes (every phrase hesitated and hedged at A_hes x A_unc and below). With ``"linear"`` (the first
+    version) every cue probability is its gain times the unsureness, capped at 1.
+    """
     from lang2sym.realizer import CuePlan
 
     unsure = 1.0 - confidence
     hes, hedge, repair, repetition = (min(1.0, g * unsure) for g in profile.cue_gain)
+    if profile.cues == "calibrated":
+        trust = trust or TrustConfig()
+        slip = repair + (1.0 - repair) * repetition  # the realizer tries a repair, then a repetition
+        q = confidence / (1.0 - (1.0 - trust.a_rep) * slip)  # what hesitations and hedges must leave
+        hes = min(1.0, max(0.0, (1.0 - q) / (1.0 - trust.a_hes)))
+        q /= 1.0 - (1.0 - trust.a_hes) * hes
+        hedge = min(1.0, max(0.0, (1.0 - q) / (1.0 - trust.a_unc)))
     return CuePlan(
         hesitation=hes, hedge=hedge, repair=repair, repetition=repetition, landmarks=profile.landmarks
     )
@@ -212,7 +226,8 @@ def _realize(key: tuple) -> str:
     symbols, places, level, variant, voice, profile, trust = key
     seed = zlib.crc32(repr(key[:5]).encode())  # stable across processes, unlike hash()
     where = {i: list(p) for i, p in enumerate(places) if p}
-    return realize(list(symbols), cue_plan_for(level, profile), seed, trust, where, voice=voice).text
+    plan = cue_plan_for(level, profile, trust)
+    return realize(list(symbols), plan, seed, trust, where, voice=voice).text
 
 
 def _entry(text: str, guidance) -> tuple[str, tuple[str, ...], tuple[float, ...]]:

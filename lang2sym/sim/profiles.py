@@ -33,7 +33,10 @@ class Profile:
     sigma_m: float = 40.0
     sees_target: bool = True  # a bystander within one corridor of the target sees it: always right, sure
     voices: tuple[str, ...] = ("plain", "chatty", "terse", "confident")
+    # how confidence becomes cues (bystanders.cue_plan_for): "calibrated" (expected heard = meant) or "linear"
+    cues: str = "calibrated"
     # CuePlan probability per unit of unsureness (1 - mean confidence): hesitation, hedge, repair, repetition
+    # (with cues="calibrated" only repair and repetition are used)
     cue_gain: tuple[float, float, float, float] = (1.2, 1.2, 0.3, 0.2)
     landmarks: float = 0.3  # CuePlan.landmarks: how often a place on the way is mentioned
     variants: int = 4  # ways one bystander type words the same route (bounds the utterance cache)
@@ -52,6 +55,8 @@ class Profile:
             a, b = getattr(self, rng_name)
             if not 0 < a <= b <= 1:
                 raise ValueError(f"profile {self.name!r}: {rng_name} must be 0 < low <= high <= 1")
+        if self.cues not in ("calibrated", "linear"):
+            raise ValueError(f"profile {self.name!r}: cues must be calibrated or linear, got {self.cues!r}")
         if self.sigma_m <= 0 or self.variants < 1 or not self.voices:
             raise ValueError(f"profile {self.name!r}: sigma_m > 0, variants >= 1 and some voices needed")
 
