@@ -108,6 +108,14 @@ def evaluate_command(
     ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Episode i uses env seed SEED + i.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON.")] = False,
+    decode: Annotated[
+        str,
+        typer.Option(
+            "--decode",
+            help="How a trained policy acts: outcome (its most probable executed move) or argmax (SB3's "
+            "single most probable action).",
+        ),
+    ] = "outcome",
 ) -> None:
     """Run a policy for N episodes: success rate, extra gateways, interactions, reward, mean tau_r, tau_h."""
     from lang2sym.sim.evaluate import METRICS, evaluate
@@ -125,7 +133,10 @@ def evaluate_command(
         except RunError as exc:
             _fail(str(exc))
         env_cfg = {**config["env"], **overrides}
-        agent = LearnedPolicy(model)
+        try:
+            agent = LearnedPolicy(model, decode=decode)
+        except ValueError as exc:
+            _fail(f"--decode: {exc}")
     else:
         try:
             agent = make_policy(policy, seed)

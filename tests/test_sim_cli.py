@@ -91,6 +91,11 @@ def test_evaluate_a_trained_run_as_json(run_dir):
         "evaluate", "--policy", str(run_dir), "--episodes", "5", "--profile", "mall", "--mode", "paper"
     )
     assert other.exit_code == 0 and "learned on mall (mode paper, hearing symbolizer)" in other.stdout
+    argmax = sim("evaluate", "--policy", str(run_dir), "--episodes", "20", "--json", "--decode", "argmax")
+    assert argmax.exit_code == 0, argmax.output
+    assert list(json.loads(argmax.stdout)) == list(METRICS)
+    bad = sim("evaluate", "--policy", str(run_dir), "--episodes", "2", "--decode", "sample")
+    assert bad.exit_code == 2 and "--decode: decode must be 'outcome' or 'argmax'" in bad.stderr
 
 
 def test_evaluate_a_baseline_as_a_table():
