@@ -10,6 +10,8 @@ from typing import Annotated, Any
 
 import typer
 
+from lang2sym.trust import TrustConfig
+
 from .batch import dumps, symbolize_chunks, write_chunks
 from .errors import fail
 from .output import output_stream, progress, summary
@@ -45,9 +47,9 @@ def symbolize_command(
     input_fmt: Annotated[
         str | None, typer.Option("--input-format", help=f"Override the input format: {', '.join(FORMATS)}.")
     ] = None,
-    a_hes: Annotated[float, typer.Option(help="Affect of a hesitation.")] = 0.5,
-    a_rep: Annotated[float, typer.Option(help="Affect of a repair or repetition.")] = 0.75,
-    a_unc: Annotated[float, typer.Option(help="Affect of an uncertainty cue.")] = 0.5,
+    a_hes: Annotated[float, typer.Option(help="Affect of a hesitation.")] = TrustConfig.a_hes,
+    a_rep: Annotated[float, typer.Option(help="Affect of a repair or repetition.")] = TrustConfig.a_rep,
+    a_unc: Annotated[float, typer.Option(help="Affect of an uncertainty cue.")] = TrustConfig.a_unc,
     rules: Annotated[
         Path | None,
         typer.Option(help="A JSONL rule file or directory to use INSTEAD of all the shipped rules."),
@@ -116,7 +118,6 @@ def symbolize_command(
 
 
 def _symbolizer(a_hes: float, a_rep: float, a_unc: float, rules):
-    from lang2sym.config import TrustConfig
     from lang2sym.pipeline import Symbolizer
 
     try:
@@ -141,7 +142,6 @@ def _one(symbolizer, text: str, fmt: str, output: str | None):
 
 
 def _write_html(path: str, guidance, a_hes: float, a_rep: float, a_unc: float) -> None:
-    from lang2sym.config import TrustConfig
     from lang2sym.html_view import write_page
 
     try:

@@ -14,11 +14,14 @@ oracle reads the map.
 
 from __future__ import annotations
 
+import math
 import random
 from typing import Protocol
 
-from lang2sym.sim.env import TrustNavEnv
-from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, Move, encode_action
+import numpy as np
+
+from lang2sym.sim.env import MOVE_TURNS, TrustNavEnv
+from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, encode_action
 
 BASELINES = ("random", "gullible", "skeptical", "oracle")
 
@@ -59,7 +62,7 @@ class ThresholdPolicy:
         return encode_action(self._explore(env), self.tau_r)
 
     def _explore(self, env: TrustNavEnv) -> Move:
-        open_moves = [m for m in (Move.L, Move.R, Move.U) if env.branch_open(m)]
+        open_moves = [m for m in (Move.L, Move.R, Move.U) if branch_open(env, m)]
         return open_moves[self.rng.randrange(len(open_moves))] if open_moves else Move.D
 
 
@@ -69,7 +72,27 @@ class OraclePolicy:
     name = "oracle"
 
     def act(self, obs, env: TrustNavEnv) -> int:
-        return encode_action(env.shortest_move(), 0.9)
+        return encode_action(shortest_move(env), 0.9)
+
+
+def branch_open(env: TrustNavEnv, move: int) -> bool:
+    """Whether ``move`` (L, R, U, D) has a corridor from where the robot is (mid-corridor: U and D do)."""
+    if env.node < 0:
+        return move in (Move.U, Move.D)
+    return env.world.next_node[env.node][(env.heading + MOVE_TURNS[move]) % 4] >= 0
+
+
+def shortest_move(env: TrustNavEnv) -> Move:
+    """The move on a shortest path to the target (mid-corridor: U, or D to turn back); the oracle's map."""
+    w, target = env.world, env.target
+    if env.node < 0:
+        return Move.D if w.hops[env.behind][target] < w.hops[env.ahead][target] else Move.U
+    row, best, choice = w.next_node[env.node], math.inf, Move.U
+    for m in (Move.U, Move.L, Move.R, Move.D):
+        nxt = row[(env.heading + MOVE_TURNS[m]) % 4]
+        if nxt >= 0 and w.hops[nxt][target] < best:
+            best, choice = w.hops[nxt][target], m
+    return choice
 
 
 def make_policy(name: str, seed: int = 0) -> Policy:
@@ -94,11 +117,41 @@ def make_policy(name: str, seed: int = 0) -> Policy:
 
 
 class LearnedPolicy:
-    """A trained model (anything with stable-baselines3's ``predict``), acting deterministically."""
+    """A trained model (stable-baselines3) acting deterministically.
 
-    def __init__(self, model, name: str = "learned", deterministic: bool = True):
-        self.model, self.name, self.deterministic = model, name, deterministic
+    ``decode="outcome"`` (the default) takes the most probable *executed* move: the probabilities of the 50
+    (move, tau_r) actions are summed by the move the env would execute for them (``executed_move``: in mode
+    paper the chosen move; in mode gated S[t] where tau_h[t] >= tau_r), then the most probable action with
+    that outcome is taken. ``decode="argmax"`` is SB3's ``predict(deterministic=True)``, the single most
+    probable action: with its probability spread over 10 tau_r levels, a move can lose to one of lower total
+    probability (docs/sim.md measures what that costs).
+    """
+
+    def __init__(self, model, name: str = "learned", decode: str = "outcome"):
+        if decode not in ("outcome", "argmax"):
+            raise ValueError(f"decode must be 'outcome' or 'argmax', got {decode!r}")
+        self.model, self.name, self.decode = model, name, decode
 
     def act(self, obs, env: TrustNavEnv) -> int:
-        action, _ = self.model.predict(obs, deterministic=self.deterministic)
-        return int(action)
+        if self.decode == "argmax":
+            action, _ = self.model.predict(obs, deterministic=True)
+            return int(action)
+        probs = action_probabilities(self.model, obs)
+        mass: dict[int, float] = {}
+        outcome = {}
+        for (move, level), p in np.ndenumerate(probs):
+            out = outcome[move, level] = env.executed_move(move, level / TAU_LEVELS)
+            mass[out] = mass.get(out, 0.0) + p
+        chosen = max(mass, key=mass.__getitem__)
+        move, level = max((a for a in outcome if outcome[a] == chosen), key=lambda a: probs[a])
+        return int(move) * TAU_LEVELS + int(level)
+
+
+def action_probabilities(model, obs) -> np.ndarray:
+    """P(move, level) under ``model``'s policy at ``obs``, as a (5, 10) array."""
+    import torch
+
+    policy = model.policy
+    with torch.no_grad():
+        dist = policy.get_distribution(policy.obs_to_tensor(obs)[0]).distribution
+        return dist.probs[0].cpu().numpy().reshape(len(Move), TAU_LEVELS)
