@@ -72,7 +72,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/symbolize.py
 	$(PY) benchmarks/audio.py
 
-# TrustNav: train PPO per profile, mode and seed, evaluate against the baselines -> docs/results.md (~20 min)
+# TrustNav: train PPO (150,000 steps) per profile, mode and seed, evaluate against the baselines -> docs/results.md (~30 min)
 sim-results: $(STAMP)
 	$(PY) benchmarks/sim_results.py
 

@@ -1,7 +1,7 @@
 """The TrustNav results: train PPO per profile, mode and seed, evaluate it against the baselines, write
 docs/results.md and its plots.
 
-    python benchmarks/sim_results.py [--timesteps 50000] [--seeds 0 1 2] [--episodes 300] [--jobs 2]
+    python benchmarks/sim_results.py [--timesteps 150000] [--seeds 0 1 2] [--episodes 300] [--jobs 2]
                                      [--runs-dir .sim_runs] [--reuse] [--docs docs]
 
 Runs (each a `lang2sym sim train` run directory under --runs-dir):
@@ -355,7 +355,7 @@ def write_doc(path: Path, args, results, thresholds, configs, tau_h, seconds) ->
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--timesteps", type=int, default=50_000)
+    parser.add_argument("--timesteps", type=int, default=150_000)
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--episodes", type=int, default=300)
     parser.add_argument("--jobs", type=int, default=2)

@@ -58,7 +58,7 @@ def _env_config(profile: str, mode: str, hearing: str, **options):
 def train_command(
     out: Annotated[Path, typer.Option("--out", help="Run directory to write (created if missing).")],
     profile: ProfileOption = "office",
-    timesteps: Annotated[int, typer.Option("--timesteps", min=1, help="PPO training steps.")] = 50_000,
+    timesteps: Annotated[int, typer.Option("--timesteps", min=1, help="PPO training steps.")] = 150_000,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the envs and of PPO.")] = 0,
     n_envs: Annotated[int, typer.Option("--n-envs", min=1, help="Parallel envs (one process).")] = 8,
     mode: ModeOption = "paper",

@@ -81,7 +81,7 @@ def build_env(config: dict[str, Any], **overrides: Any) -> TrustNavEnv:
 def train(
     out: str | Path,
     env: dict[str, Any],
-    timesteps: int = 50_000,
+    timesteps: int = 150_000,
     seed: int = 0,
     settings: PPOSettings | None = None,
     progress: bool = True,
