@@ -27,7 +27,7 @@ from . import lexicon
 from .transcript import normalize
 
 SENTENCES = 20_000
-RECIPE = 2  # bump when the text below changes in a way the hash of its inputs cannot see
+RECIPE = 3  # bump when the text below changes in a way the hash of its inputs cannot see
 _SYMBOLS = ("U", "L", "R", "D", "U*")
 #: Filler spellings with the same pronunciation in the dictionary as a shorter one: the decoder cannot
 #: tell them apart, so the model and the scoring write them one way.
@@ -70,6 +70,15 @@ def lexicon_phrases() -> list[str]:
     return sorted({phrase for rule in RuleSet.default() for phrase in (rule.words or ())})
 
 
+def pronounceable_phrases() -> list[str]:
+    """The lexicon's phrases whose every word (as the decoder writes it) the dictionary can pronounce.
+
+    The others ("n't", "2x", typos the symbolizer tolerates such as "straigt") could never be recognised:
+    in the model they would only take probability from the words that can.
+    """
+    return [p for p in lexicon_phrases() if all(lexicon.pronunciations(w) for w in lm_words(p))]
+
+
 def lm_words(text: str) -> list[str]:
     """The words of ``text`` as the decoder writes them (see the module docstring)."""
     out: list[str] = []
@@ -87,7 +96,7 @@ def lm_words(text: str) -> list[str]:
 def corpus() -> str:
     """The language model's text: one normalised sentence a line."""
     lines = [" ".join(lm_words(realizer_sentence(seed))) for seed in range(SENTENCES)]
-    lines += [" ".join(lm_words(p)) for p in lexicon_phrases()]
+    lines += [" ".join(lm_words(p)) for p in pronounceable_phrases()]
     return "\n".join(line for line in lines if line) + "\n"
 
 
@@ -149,7 +158,8 @@ def _build(path: Path) -> None:
         for word in model.vocabulary
         for k, phones in enumerate(lexicon.pronunciations(word))
     ]
-    # words the dictionary lacks (a few names and spellings) stay in the model, unused by the decoder
+    # words the dictionary lacks (a few place names and "erm" in the realizer's text) stay in the model,
+    # unused by the decoder
     fd, tmp_arpa = tempfile.mkstemp(suffix=".arpa", dir=path.parent)
     tmp_bin, tmp_dict = f"{tmp_arpa}.bin", f"{tmp_arpa}.dict"
     try:

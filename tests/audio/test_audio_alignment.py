@@ -16,7 +16,13 @@ pytest.importorskip("pocketsphinx")
 
 from lang2sym.audio import analyze_audio, sphinx  # noqa: E402
 from lang2sym.audio.align import _grammar_pass, _matches  # noqa: E402
-from lang2sym.audio.domain_lm import FILLER_SPELLINGS, lm_words  # noqa: E402
+from lang2sym.audio.domain_lm import (  # noqa: E402
+    FILLER_SPELLINGS,
+    corpus,
+    lexicon_phrases,
+    lm_words,
+    pronounceable_phrases,
+)
 from lang2sym.audio.kneser_ney import END, START, KneserNey  # noqa: E402
 from lang2sym.audio.lexicon import dictionary_path, pronunciations  # noqa: E402
 from lang2sym.audio.reading import load_audio  # noqa: E402
@@ -46,6 +52,17 @@ def test_language_model_text_is_written_as_the_decoder_writes():
     assert lm_words("Umm, take the 2nd left-hand door. No-no, uhh, it's Room 12!") == [
         *("um", "take", "the", "second", "left-hand", "door", "no", "no", "uh", "it's", "room", "twelve"),
     ]
+
+
+def test_language_model_leaves_out_lexicon_phrases_it_cannot_pronounce():
+    kept = set(pronounceable_phrases())
+    for phrase in ("straigt", "n't", "2x", "secnd", "uturn"):  # a typo, a clitic, a digit code
+        assert phrase in lexicon_phrases() and phrase not in kept
+    assert {"straight", "second", "left"} <= kept
+    assert all(pronunciations(w) for p in kept for w in lm_words(p))
+    words = {word for line in corpus().splitlines() for word in line.split()}
+    assert not {"straigt", "n't", "2x", "secnd", "uturn", "prolly"} & words
+    assert {"straight", "second", "left", "corridor"} <= words
 
 
 def test_kneser_ney_distributions_sum_to_one():
