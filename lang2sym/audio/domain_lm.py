@@ -5,8 +5,8 @@ the domain gets it mostly right. The model is built in-process from :data:`SENTE
 ``0..SENTENCES-1``; benchmarks test on other seeds) and every phrase of the symbolizer's lexicon, smoothed
 with Kneser-Ney (:mod:`.kneser_ney`), then kept as a binary file in the user cache directory with a
 pronunciation dictionary of just its words (a decoder on the whole dictionary takes 1 s to build, on this
-one 0.06 s), keyed by a hash of everything that went into them. Building takes a few seconds, once per
-installation and version.
+one 0.06 s), each with its non-rhotic variants (:mod:`.accent`), keyed by a hash of everything that went
+into them. Building takes a few seconds, once per installation and version.
 
 The model's words are written as the decoder writes them (:func:`lm_words`): lower case, digits as words,
 filler spellings the dictionary pronounces alike as one ("umm" is "um"), and a hyphenated word the
@@ -147,25 +147,32 @@ def dictionary_for(model: Path) -> Path:
     return model.with_name(model.name.removesuffix(".lm.bin") + ".dict")
 
 
+def dictionary_text(words: list[str], variants: bool = True) -> str:
+    """The decoder's dictionary of ``words``: the shipped pronunciations and (``variants``) their
+    non-rhotic forms. Words the dictionary lacks (a few place names and "erm" in the realizer's text) are
+    left out: they stay in the model, unused by the decoder."""
+    from .accent import with_non_rhotic
+
+    lines = []
+    for word in words:
+        said = lexicon.pronunciations(word)
+        for k, phones in enumerate(with_non_rhotic(said) if variants else said):
+            lines.append(f"{word if k == 0 else f'{word}({k + 1})'} {phones}\n")
+    return "".join(lines)
+
+
 def _build(path: Path) -> None:
     from pocketsphinx import Config, LogMath, NGramModel
 
     from .kneser_ney import KneserNey
 
     model = KneserNey(line.split() for line in corpus().splitlines())
-    lines = [
-        f"{word if k == 0 else f'{word}({k + 1})'} {phones}\n"
-        for word in model.vocabulary
-        for k, phones in enumerate(lexicon.pronunciations(word))
-    ]
-    # words the dictionary lacks (a few place names and "erm" in the realizer's text) stay in the model,
-    # unused by the decoder
     fd, tmp_arpa = tempfile.mkstemp(suffix=".arpa", dir=path.parent)
     tmp_bin, tmp_dict = f"{tmp_arpa}.bin", f"{tmp_arpa}.dict"
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             model.write_arpa(f)
-        Path(tmp_dict).write_text("".join(lines), encoding="utf-8")
+        Path(tmp_dict).write_text(dictionary_text(model.vocabulary), encoding="utf-8")
         NGramModel(Config(), LogMath(), tmp_arpa).write(tmp_bin)
         # atomic, dictionary first: a concurrent process sees a whole model and its dictionary, or none
         os.replace(tmp_dict, dictionary_for(path))
