@@ -389,7 +389,7 @@ def main() -> None:
             for snr in (20, 10):
                 print(f"  transcripts at {snr} dB: {wrong_transcripts(symbolizer, fillers, snr)}")
             fallbacks.take()
-        audio_wer.run(args.dev_n, args.wer_n, args.lm_study, folder)
+        audio_wer.run(args.dev_n, args.wer_n, args.lm_study, False, folder)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Recognition WER of the audio front end's route LM, against the general LM, and the LM/decoder study.
 
-    python benchmarks/audio_wer.py [--dev-n 80] [--wer-n 50] [--lm-study]
+    python benchmarks/audio_wer.py [--dev-n 80] [--wer-n 50] [--lm-study] [--compare]
 
 (``benchmarks/audio.py`` runs the WER part too.) Realizer texts spoken by espeak-ng at 30 dB SNR: dev seeds
 from 11,000,000 (the LM and decoder settings were chosen on these), test seeds from 10,000,000 (not used
@@ -9,7 +9,8 @@ share of test sentences that occur verbatim in the LM text is printed, and the W
 en-us (American English, like the acoustic model) and en (espeak's default, British). Words are compared
 in the LM's written form (``domain_lm.lm_words``: filler homophones one way, "no-no" as "no no"); "as
 spelled" compares them as the realizer spells them; "no fillers" drops every filler from both sides.
-``--lm-study`` decodes the dev sets with each LM and decoder variant that was tried.
+``--lm-study`` decodes the dev sets with each LM and decoder variant that was tried; ``--compare`` decodes
+every set with the recognizer before and after the LM filter and the non-rhotic variants (each alone too).
 """
 
 from __future__ import annotations
@@ -99,6 +100,14 @@ def show_wer(name: str, r: dict[str, float]) -> None:
     )
 
 
+def show_pooled(results: dict[str, dict[str, float]]) -> None:
+    """The WER of every voice's words together, per set kind (dev, test)."""
+    for kind in sorted({name.split()[0] for name in results}):
+        parts = [r for name, r in results.items() if name.split()[0] == kind]
+        errors, words = sum(r["wer"] * r["words"] for r in parts), sum(r["words"] for r in parts)
+        print(f"    {kind}, all voices pooled: WER {errors / words:.3f} ({words} words)")
+
+
 def general_decoder():
     from pocketsphinx import Decoder, get_model_path
 
@@ -113,10 +122,13 @@ def general_decoder():
 def wer(sets: dict[str, list], lm_lines: set[str]) -> None:
     domain = lambda samples: [h.word for h in recognize(samples)]  # noqa: E731
     print(f"recognition WER (espeak-ng at 30 dB SNR; LM from seeds 0..{SENTENCES - 1}; {load()}):")
+    results = {}
     for name, items in sets.items():
         verbatim = sum(" ".join(lm_words(t)) in lm_lines for t, _ in items)
-        show_wer(f"{name}, domain LM", wer_of(domain, items, lm_lines))
+        results[name] = wer_of(domain, items, lm_lines)
+        show_wer(f"{name}, domain LM", results[name])
         print(f"    ({verbatim}/{len(items)} of these sentences occur verbatim in the LM text)")
+    show_pooled(results)
     general = general_decoder()
     for name, items in sets.items():
         if name.startswith("test"):
@@ -127,37 +139,6 @@ def wer(sets: dict[str, list], lm_lines: set[str]) -> None:
 #: Hand-written pronunciations of the LM words the dictionary lacks (a study row; not used by lang2sym).
 MISSING_WORDS = {"erm": "ER M", "ensuite": "AA N S W IY T", "gowning": "G AW N IH NG", "icu": "AY S IY Y UW"}
 MISSING_WORDS["newsagent"] = "N UW Z EY JH AH N T"
-_VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"}
-
-
-def non_rhotic(phones: str) -> str:
-    """A British (non-rhotic) variant: no /r/ after a vowel unless a vowel follows ("corridor" K AO R IH D
-    AO), ER as AH; after IH, EH, UH the /r/ becomes a schwa ("here" HH IH AH)."""
-    out: list[str] = []
-    said = phones.split()
-    for i, phone in enumerate(said):
-        vowel_next = i + 1 < len(said) and said[i + 1] in _VOWELS
-        if phone == "ER" and not vowel_next:
-            out.append("AH")
-        elif phone == "R" and out and out[-1] in _VOWELS and not vowel_next:
-            out += ["AH"] if out[-1] in ("IH", "EH", "UH") else []
-        else:
-            out.append(phone)
-    return " ".join(out)
-
-
-def british_variants(words: set[str]) -> dict[str, str]:
-    from lang2sym.audio.lexicon import pronunciations
-
-    variants = {}
-    for word in sorted(words):
-        said = list(pronunciations(word))
-        for phones in list(said):
-            variant = non_rhotic(phones)
-            if variant not in said:
-                said.append(variant)
-                variants[f"{word}({len(said)})"] = variant
-    return variants
 
 
 def trim(samples: np.ndarray, margin: float = 0.2) -> np.ndarray:
@@ -172,8 +153,58 @@ def trim(samples: np.ndarray, margin: float = 0.2) -> np.ndarray:
     return samples[start : int((level.time(loud[-1]) + margin) * 16_000)]
 
 
+def binary_lm(arpa_writer, stem: Path) -> str:
+    """The binary LM that ``arpa_writer`` writes in ARPA form, as ``stem.arpa.bin``."""
+    from pocketsphinx import Config, LogMath, NGramModel
+
+    arpa = stem.with_suffix(".arpa")
+    with open(arpa, "w", encoding="utf-8") as f:
+        arpa_writer(f)
+    NGramModel(Config(), LogMath(), str(arpa)).write(str(arpa) + ".bin")
+    return str(arpa) + ".bin"
+
+
+# -- old against new: this round's two changes, on dev and test ----------------------------------------------
+def route_decoder(lines: list[str], variants: bool, stem: Path):
+    """A recognizer like :func:`recognize`'s on the LM of ``lines``, with or without non-rhotic variants."""
+    from pocketsphinx import Decoder
+
+    from lang2sym.audio import sphinx
+    from lang2sym.audio.domain_lm import dictionary_text
+    from lang2sym.audio.kneser_ney import KneserNey
+
+    model = KneserNey(line.split() for line in lines)
+    Path(f"{stem}.dict").write_text(dictionary_text(model.vocabulary, variants), encoding="utf-8")
+    lm = binary_lm(model.write_arpa, stem)
+    decoder = Decoder(lm=lm, dict=f"{stem}.dict", dither=True, seed=1, loglevel="FATAL")
+    return lambda samples: [w.word for w in sphinx.decode(decoder, samples) or []]
+
+
+def compare(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
+    """Before (c4b7d71) against now, each change alone, every decoder fresh and fed the sets in one order."""
+    from lang2sym.audio.domain_lm import lexicon_phrases, pronounceable_phrases
+
+    sentences = [" ".join(lm_words(realizer_sentence(s))) for s in range(SENTENCES)]
+    every = sentences + [" ".join(lm_words(p)) for p in lexicon_phrases()]
+    said = sentences + [" ".join(lm_words(p)) for p in pronounceable_phrases()]
+    rows = [
+        ("before: every lexicon phrase, CMUdict", every, False),
+        ("unpronounceable phrases dropped", said, False),
+        ("non-rhotic variants alone", every, True),
+        ("both (now)", said, True),
+    ]
+    print(f"old against new on dev and test ({load()}):")
+    for k, (name, lines, variants) in enumerate(rows):
+        decode = route_decoder([line for line in lines if line], variants, folder / f"cmp{k}")
+        results = {set_name: wer_of(decode, items, lm_lines) for set_name, items in sets.items()}
+        for set_name, r in results.items():
+            show_wer(f"{name} | {set_name}", r)
+        show_pooled(results)
+    print(f"  ({load()})")
+
+
 def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
-    from pocketsphinx import Config, Decoder, LogMath, NGramModel
+    from pocketsphinx import Decoder
     from pocketsphinx.lm import ArpaBoLM
 
     from lang2sym.audio import sphinx
@@ -181,11 +212,7 @@ def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
     from lang2sym.audio.kneser_ney import KneserNey
 
     def binary(arpa_writer, name: str) -> str:
-        arpa = folder / f"{name}.arpa"
-        with open(arpa, "w", encoding="utf-8") as f:
-            arpa_writer(f)
-        NGramModel(Config(), LogMath(), str(arpa)).write(str(arpa) + ".bin")
-        return str(arpa) + ".bin"
+        return binary_lm(arpa_writer, folder / name)
 
     def arpabo(text: str, discount: float):
         model = ArpaBoLM(text=text, add_start=True, discount_mass=discount)
@@ -200,7 +227,6 @@ def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
         " ".join(normalize(t)) for t in [*map(realizer_sentence, range(SENTENCES)), *lexicon_phrases()]
     ]
     new_text = corpus()
-    vocabulary = {w for line in new_text.splitlines() for w in line.split()}
     lw = {"lw": 6.5, "fwdflatlw": 8.5, "bestpathlw": 9.5}
     rows = [  # (name, decoder settings, words to add, trim the audio)
         (
@@ -222,7 +248,6 @@ def lm_study(sets: dict[str, list], lm_lines: set[str], folder: Path) -> None:
         ("Kneser-Ney, remove_noise", {**now, "remove_noise": True}, {}, 0),
         ("Kneser-Ney, leading/trailing quiet trimmed", now, {}, 1),
         ("Kneser-Ney + the 5 missing words", now, MISSING_WORDS, 0),
-        ("Kneser-Ney + non-rhotic variants", now, british_variants(vocabulary), 0),
     ]
     print(f"LM and decoder study on the dev sets ({load()}):")
     for name, settings, words, trimmed in rows:
@@ -245,10 +270,12 @@ def wer_sets(dev_n: int, test_n: int, folder: Path) -> dict[str, list]:
     return sets
 
 
-def run(dev_n: int, test_n: int, study: bool, folder: Path) -> None:
+def run(dev_n: int, test_n: int, study: bool, old_new: bool, folder: Path) -> None:
     lm_lines = set(corpus().splitlines())
     sets = wer_sets(dev_n, test_n, folder)
     wer(sets, lm_lines)
+    if old_new:
+        compare(sets, lm_lines, folder)
     if study:
         lm_study({k: v for k, v in sets.items() if k.startswith("dev")}, lm_lines, folder)
 
@@ -260,9 +287,12 @@ def main() -> None:
     parser.add_argument(
         "--lm-study", action="store_true", help="also the LM/decoder variants on the dev sets"
     )
+    parser.add_argument(
+        "--compare", action="store_true", help="also this round's changes, old against new, on every set"
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        run(args.dev_n, args.wer_n, args.lm_study, Path(tmp))
+        run(args.dev_n, args.wer_n, args.lm_study, args.compare, Path(tmp))
 
 
 if __name__ == "__main__":
