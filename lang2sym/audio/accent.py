@@ -3,9 +3,10 @@
 The shipped dictionary (CMUdict) is rhotic: it writes an /r/ wherever the spelling has one. A non-rhotic
 speaker (most of England, Wales, Australia, New Zealand, South Africa; espeak-ng's default voice) says no
 /r/ unless a vowel follows it: "floor" is F L AO, "corner" K AO N AH, but "corridor" keeps the /r/ before
-its vowel. Giving the recogniser both forms of each word cut the British voice's word errors by a sixth at
-no real cost to the American one (docs/audio.md). The rule works on phones, so it covers every word the
-dictionary has, and it knows nothing of word boundaries: a linking /r/ ("far away") is the rhotic form.
+its vowel. Giving the recogniser both forms of each word cut espeak-ng's British voice's test WER from 0.217
+to 0.196, at a cost of 0.008 on the American voice (docs/audio.md). The rule works on phones, so it covers
+every word the dictionary has, and it knows nothing of word boundaries: a linking /r/ ("far away") is the
+rhotic form.
 """
 
 from __future__ import annotations
