@@ -5,8 +5,8 @@ the domain gets it mostly right. The model is built in-process from :data:`SENTE
 ``0..SENTENCES-1``; benchmarks test on other seeds) and every phrase of the symbolizer's lexicon, smoothed
 with Kneser-Ney (:mod:`.kneser_ney`), then kept as a binary file in the user cache directory with a
 pronunciation dictionary of just its words (a decoder on the whole dictionary takes 1 s to build, on this
-one 0.06 s), keyed by a hash of everything that went into them. Building takes a few seconds, once per
-installation and version.
+one 0.06 s), each with its non-rhotic variants (:mod:`.accent`), keyed by a hash of everything that went
+into them. Building takes a few seconds, once per installation and version.
 
 The model's words are written as the decoder writes them (:func:`lm_words`): lower case, digits as words,
 filler spellings the dictionary pronounces alike as one ("umm" is "um"), and a hyphenated word the
@@ -27,7 +27,7 @@ from . import lexicon
 from .transcript import normalize
 
 SENTENCES = 20_000
-RECIPE = 2  # bump when the text below changes in a way the hash of its inputs cannot see
+RECIPE = 3  # bump when the text below changes in a way the hash of its inputs cannot see
 _SYMBOLS = ("U", "L", "R", "D", "U*")
 #: Filler spellings with the same pronunciation in the dictionary as a shorter one: the decoder cannot
 #: tell them apart, so the model and the scoring write them one way.
@@ -70,6 +70,15 @@ def lexicon_phrases() -> list[str]:
     return sorted({phrase for rule in RuleSet.default() for phrase in (rule.words or ())})
 
 
+def pronounceable_phrases() -> list[str]:
+    """The lexicon's phrases whose every word (as the decoder writes it) the dictionary can pronounce.
+
+    The others ("n't", "2x", typos the symbolizer tolerates such as "straigt") could never be recognised:
+    in the model they would only take probability from the words that can.
+    """
+    return [p for p in lexicon_phrases() if all(lexicon.pronunciations(w) for w in lm_words(p))]
+
+
 def lm_words(text: str) -> list[str]:
     """The words of ``text`` as the decoder writes them (see the module docstring)."""
     out: list[str] = []
@@ -87,7 +96,7 @@ def lm_words(text: str) -> list[str]:
 def corpus() -> str:
     """The language model's text: one normalised sentence a line."""
     lines = [" ".join(lm_words(realizer_sentence(seed))) for seed in range(SENTENCES)]
-    lines += [" ".join(lm_words(p)) for p in lexicon_phrases()]
+    lines += [" ".join(lm_words(p)) for p in pronounceable_phrases()]
     return "\n".join(line for line in lines if line) + "\n"
 
 
@@ -138,24 +147,32 @@ def dictionary_for(model: Path) -> Path:
     return model.with_name(model.name.removesuffix(".lm.bin") + ".dict")
 
 
+def dictionary_text(words: list[str], variants: bool = True) -> str:
+    """The decoder's dictionary of ``words``: the shipped pronunciations and (``variants``) their
+    non-rhotic forms. Words the dictionary lacks (a few place names and "erm" in the realizer's text) are
+    left out: they stay in the model, unused by the decoder."""
+    from .accent import with_non_rhotic
+
+    lines = []
+    for word in words:
+        said = lexicon.pronunciations(word)
+        for k, phones in enumerate(with_non_rhotic(said) if variants else said):
+            lines.append(f"{word if k == 0 else f'{word}({k + 1})'} {phones}\n")
+    return "".join(lines)
+
+
 def _build(path: Path) -> None:
     from pocketsphinx import Config, LogMath, NGramModel
 
     from .kneser_ney import KneserNey
 
     model = KneserNey(line.split() for line in corpus().splitlines())
-    lines = [
-        f"{word if k == 0 else f'{word}({k + 1})'} {phones}\n"
-        for word in model.vocabulary
-        for k, phones in enumerate(lexicon.pronunciations(word))
-    ]
-    # words the dictionary lacks (a few names and spellings) stay in the model, unused by the decoder
     fd, tmp_arpa = tempfile.mkstemp(suffix=".arpa", dir=path.parent)
     tmp_bin, tmp_dict = f"{tmp_arpa}.bin", f"{tmp_arpa}.dict"
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             model.write_arpa(f)
-        Path(tmp_dict).write_text("".join(lines), encoding="utf-8")
+        Path(tmp_dict).write_text(dictionary_text(model.vocabulary), encoding="utf-8")
         NGramModel(Config(), LogMath(), tmp_arpa).write(tmp_bin)
         # atomic, dictionary first: a concurrent process sees a whole model and its dictionary, or none
         os.replace(tmp_dict, dictionary_for(path))
