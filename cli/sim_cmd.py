@@ -116,8 +116,11 @@ def evaluate_command(
 ) -> None:
     """Run a policy for N episodes: success rate, extra gateways, interactions, reward, mean tau_r, tau_h."""
     from lang2sym.sim.evaluate import METRICS, evaluate
-    from lang2sym.sim.policies import BASELINES, LearnedPolicy, make_policy
+    from lang2sym.sim.policies import BASELINES, DECODINGS, LearnedPolicy, make_policy
     from lang2sym.sim.runs import RunError, load_model, read_config
+
+    if decode not in DECODINGS:  # refused for a baseline too, where it would do nothing
+        fail(f"--decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
     from lang2sym.sim.train import build_env
 
     overrides = {
@@ -130,10 +133,7 @@ def evaluate_command(
         except RunError as exc:
             fail(str(exc))
         env_cfg = {**config["env"], **overrides}
-        try:
-            agent = LearnedPolicy(model, decode=decode)
-        except ValueError as exc:
-            fail(f"--decode: {exc}")
+        agent = LearnedPolicy(model, decode=decode)
     else:
         try:
             agent = make_policy(policy, seed)

@@ -24,6 +24,8 @@ from lang2sym.sim.env import MOVE_TURNS, TrustNavEnv
 from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, encode_action
 
 BASELINES = ("random", "gullible", "skeptical", "oracle")
+#: How a LearnedPolicy turns its action probabilities into one action (see LearnedPolicy).
+DECODINGS = ("outcome", "argmax")
 
 
 class Policy(Protocol):
@@ -128,8 +130,8 @@ class LearnedPolicy:
     """
 
     def __init__(self, model, name: str = "learned", decode: str = "outcome"):
-        if decode not in ("outcome", "argmax"):
-            raise ValueError(f"decode must be 'outcome' or 'argmax', got {decode!r}")
+        if decode not in DECODINGS:
+            raise ValueError(f"decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
         self.model, self.name, self.decode = model, name, decode
 
     def act(self, obs, env: TrustNavEnv) -> int:

@@ -95,7 +95,10 @@ def test_evaluate_a_trained_run_as_json(run_dir):
     assert argmax.exit_code == 0, argmax.output
     assert list(json.loads(argmax.stdout)) == list(METRICS)
     bad = sim("evaluate", "--policy", str(run_dir), "--episodes", "2", "--decode", "sample")
-    assert bad.exit_code == 2 and "--decode: decode must be 'outcome' or 'argmax'" in bad.stderr
+    assert bad.exit_code == 2 and "--decode must be one of outcome, argmax, got 'sample'" in bad.stderr
+    # a baseline ignores --decode, but a value that means nothing is still refused
+    bad_baseline = sim("evaluate", "--policy", "gullible", "--episodes", "2", "--decode", "sample")
+    assert bad_baseline.exit_code == 2 and "--decode must be one of" in bad_baseline.stderr
 
 
 def test_evaluate_a_baseline_as_a_table():
