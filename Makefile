@@ -8,10 +8,14 @@ STAMP  := $(VENV)/.installed
 # installs everything.
 DEMO_STAMP := $(VENV)/.installed-demo
 DEMO_EXTRAS := audio
+# The symbolizer's hot modules are compiled by mypyc at install (setup.py); when one of them changes, the
+# install is redone so the compiled files never lag behind their sources (the list is in lang2sym/_engine.py).
+ENGINE := setup.py lang2sym/_engine.py $(wildcard lang2sym/lexicon.py lang2sym/features.py lang2sym/symbolizer/*.py \
+  lang2sym/disfluency/*.py)
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
-# The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only) and runs the
-# component, golden and API tests. spaCy 3.7's thinc 8.2 is built against numpy 1, and its CLI imports click,
+# The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only, built as pure
+# Python, so the golden test also checks the uncompiled engine) and runs the component, golden and API tests. spaCy 3.7's thinc 8.2 is built against numpy 1, and its CLI imports click,
 # which newer typer no longer installs: hence numpy<2, pandas<3 (pandas 3 needs numpy 2) and click.
 SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
@@ -23,11 +27,11 @@ LOW_TESTS := tests/pipeline/test_components.py tests/pipeline/test_spacy_native.
 $(VENV)/bin/python:
 	python3 -m venv $(VENV)
 
-$(DEMO_STAMP): pyproject.toml | $(VENV)/bin/python
+$(DEMO_STAMP): pyproject.toml $(ENGINE) | $(VENV)/bin/python
 	$(PIP) -e ".$(if $(DEMO_EXTRAS),[$(DEMO_EXTRAS)])"
 	touch $@
 
-$(STAMP): pyproject.toml | $(VENV)/bin/python
+$(STAMP): pyproject.toml $(ENGINE) | $(VENV)/bin/python
 	# torch first, pinned: 2.13.0 is the CPU wheel on this machine's disk; unpinned, the sim extra's
 	# stable-baselines3 would pull a multi-GB CUDA build.
 	$(PIP) torch==2.13.0
@@ -58,14 +62,15 @@ test: $(STAMP) system-deps lint
 	$(PY) -m pytest
 	$(MAKE) --no-print-directory test-spacy-lowest
 
-$(LOW)/.installed: pyproject.toml
+$(LOW)/.installed: pyproject.toml $(ENGINE)
 	python3 -m venv $(LOW)
-	$(LOW)/bin/python -m pip install --quiet --disable-pip-version-check "spacy==$(SPACY_LOWEST)" "numpy<2" \
+	LANG2SYM_PURE_BUILD=1 $(LOW)/bin/python -m pip install --quiet --disable-pip-version-check "spacy==$(SPACY_LOWEST)" "numpy<2" \
 	  "pandas<3" click pytest hypothesis -e .
 	touch $@
 
 test-spacy-lowest: $(LOW)/.installed
 	$(LOW)/bin/python -c "import spacy; assert spacy.__version__ == '$(SPACY_LOWEST)', spacy.__version__"
+	$(LOW)/bin/python -c "from lang2sym import _engine; assert _engine.ENGINE == 'pure', _engine.ENGINE"
 	$(LOW)/bin/python -m pytest -q -p no:cacheprovider $(LOW_TESTS)
 
 bench: $(STAMP)
@@ -77,4 +82,5 @@ sim-results: $(STAMP)
 	$(PY) benchmarks/sim_results.py
 
 clean:
-	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl
+	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl *__mypyc*.so .mypy_cache
+	find lang2sym -name '*.so' -delete

@@ -1,15 +1,17 @@
 """Throughput of Symbolizer.pipe against spaCy's bare tokenizer and a Matcher + PhraseMatcher pipeline over
 lang2sym's own lexicon (the peer-engine proxy), and the cold start of the CLI against spaCy's own.
 
-    python benchmarks/symbolize.py [--n 10000] [--rounds 5] [--runs 7] [--eval-dir DIR]
+    python benchmarks/symbolize.py [--n 10000] [--rounds 5] [--runs 7] [--eval-dir DIR] [--no-pure]
 
 The texts are the Lang2Sym guidance plus the route corpora (R2R, Map Task, SCOUT under
 ``$LANG2SYM_EVAL_DIR`` or ``--eval-dir``), cycled to ``--n``. All three pipelines run in this process on the
 same texts, one after another in each of ``--rounds`` rounds, so their ratios are what counts, not the
-absolute rates. CPU time (this process's) is printed beside wall time: on a shared machine CPU time is the
-fairer figure. The cold start compares whole processes, ``lang2sym symbolize "go left"`` against
-``python -c "import spacy; spacy.blank('en')"`` with torch kept out of spaCy's import (as lang2sym does),
-run alternately; CPU time is the children's user + system time.
+absolute rates. With the compiled engine (``lang2sym/_engine.py``) the pure-Python engine is measured too,
+against the tokenizer in a child process (``LANG2SYM_PURE=1``), and the two ratios compared. CPU time (this
+process's) is printed beside wall time: on a shared machine CPU time is the fairer figure. The cold start
+compares whole processes, ``lang2sym symbolize "go left"`` against ``python -c "import spacy;
+spacy.blank('en')"`` with torch kept out of spaCy's import (as lang2sym does), run alternately; CPU time is
+the children's user + system time.
 """
 
 from __future__ import annotations
@@ -137,6 +139,29 @@ def component_shares(symbolizer, texts: list[str], rounds: int = 3) -> dict[str,
     return best
 
 
+def engine_vs_tokenizer(symbolizer, tokenizer, texts: list[str], rounds: int) -> tuple[float, float]:
+    """Median over ``rounds`` of lang2sym's texts/s over the tokenizer's, in the same round (CPU, wall)."""
+    for run in (tokenizer.pipe, symbolizer.pipe):
+        measure(run, texts[:500])
+    pairs = [(measure(tokenizer.pipe, texts), measure(symbolizer.pipe, texts)) for _ in range(rounds)]
+    return (
+        statistics.median(ours[1] / tok[1] for tok, ours in pairs),
+        statistics.median(ours[0] / tok[0] for tok, ours in pairs),
+    )
+
+
+def pure_engine_ratios(args) -> tuple[float, float]:
+    """:func:`engine_vs_tokenizer` for the pure-Python engine, measured by this script in a child process."""
+    cmd = [sys.executable, __file__, "--pure-child", "--n", str(args.n), "--rounds", str(args.rounds)]
+    if args.eval_dir:
+        cmd += ["--eval-dir", str(args.eval_dir)]
+    child = subprocess.run(
+        cmd, env={**os.environ, "LANG2SYM_PURE": "1"}, check=True, capture_output=True, text=True
+    )
+    cpu, wall = json.loads(child.stdout)
+    return cpu, wall
+
+
 def child_times(cmd: list[str]) -> tuple[float, float]:
     """(wall seconds, CPU seconds) of one run of ``cmd``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -154,14 +179,19 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=7, help="cold starts per command")
     parser.add_argument("--eval-dir", type=Path, default=None)
     parser.add_argument("--no-processes", action="store_true", help="skip the n_process=2 run")
+    parser.add_argument("--no-pure", action="store_true", help="skip the pure-Python engine's run")
+    parser.add_argument("--pure-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
 
-    from lang2sym import Symbolizer
+    from lang2sym import Symbolizer, _engine
     from lang2sym._spacy import import_spacy
 
     spacy = import_spacy()
     texts, described = benchmark_texts(args.n, args.eval_dir)
     tokenizer = spacy.blank("en")
+    if args.pure_child:
+        print(json.dumps(engine_vs_tokenizer(Symbolizer(), tokenizer, texts, args.rounds)))
+        return
     proxy, n_phrases, n_patterns = proxy_pipeline(spacy)
     symbolizer = Symbolizer()
     pipelines = {
@@ -174,6 +204,7 @@ def main() -> None:
     for run in pipelines.values():  # warm up: caches, lazy imports
         measure(run, texts[:500])
     print(f"machine: {machine()}")
+    print(f"engine: {_engine.ENGINE} (the modules of lang2sym/_engine.py compiled by mypyc, or pure Python)")
     print(described)
     results: dict[str, list[tuple[float, float]]] = {name: [] for name in pipelines}
     for _ in range(args.rounds):
@@ -196,6 +227,14 @@ def main() -> None:
         f"  lang2sym / proxy: {ratio(ours, peer, 1):.2f}x CPU, {ratio(ours, peer, 0):.2f}x wall "
         "(targets: lang2sym >= 0.15x the tokenizer and >= 2.7x the proxy; stretch 0.30x the tokenizer)"
     )
+    if not args.no_pure and _engine.ENGINE == "compiled":
+        pure = pure_engine_ratios(args)
+        this = (ratio(ours, base, 1), ratio(ours, base, 0))
+        print(
+            f"  {'lang2sym, pure-Python engine (a child, LANG2SYM_PURE=1)':<52} {'':>9} {'':>9} "
+            f"{pure[0]:>10.3f} {pure[1]:>10.3f}"
+        )
+        print(f"  compiled / pure engine: {this[0] / pure[0]:.2f}x CPU, {this[1] / pure[1]:.2f}x wall")
     if not args.no_processes:
         two = measure(lambda t: symbolizer.pipe(t, batch_size=256, n_process=2), texts)
         one = statistics.median(r[0] for r in results[ours])

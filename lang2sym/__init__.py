@@ -13,6 +13,8 @@ from __future__ import annotations
 from importlib import import_module
 from typing import TYPE_CHECKING
 
+from . import _engine  # noqa: F401  (first: it decides between the compiled and the pure-Python modules)
+
 __version__ = "0.1.0"
 
 _EXPORTS = {

@@ -1,14 +1,22 @@
 """Every stage is linear in the text's length: work (Python lines executed inside lang2sym, a deterministic
-count) grows in proportion to the text for each stress shape. Times are for benchmarks/adversarial.py."""
+count) grows in proportion to the text for each stress shape. Times are for benchmarks/adversarial.py.
+
+Compiled modules run no Python lines, so when the engine is compiled the counts come from a child process
+running the pure-Python engine (``LANG2SYM_PURE=1``): the same code, line for line.
+"""
 
 from __future__ import annotations
 
+import json
+import os
+import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
 import lang2sym
+from lang2sym import _engine
 
 PACKAGE = str(Path(lang2sym.__file__).parent)
 
@@ -70,13 +78,39 @@ def _work(symbolizer, text: str) -> int:
     return lines
 
 
-@pytest.mark.parametrize("unit", SHAPES)
-def test_work_grows_in_proportion_to_the_text(symbolizer, unit):
-    """Work w at k, 2k and 4k copies of the unit (about 1,000 to 4,000 characters): for w = a + b*n the
-    second step costs twice the first; a quadratic term makes it up to four times (a fixed cost cancels)."""
+def _works(symbolizer, unit: str) -> tuple[int, int, int]:
+    """Work at k, 2k and 4k copies of the unit (about 1,000 to 4,000 characters)."""
     k = 1000 // len(unit)
     symbolizer(unit * 4 * k)  # fill the per-word caches first, so every count sees them warm
     w1, w2, w4 = (_work(symbolizer, unit * m * k) for m in (1, 2, 4))
+    return w1, w2, w4
+
+
+@pytest.fixture(scope="module")
+def works(symbolizer) -> dict[str, tuple[int, int, int]]:
+    """The work of every shape, counted in this process on the pure-Python engine, else in a child on it."""
+    if _engine.ENGINE == "pure":
+        return {unit: _works(symbolizer, unit) for unit in SHAPES}
+    child = subprocess.run(
+        [sys.executable, __file__],
+        env={**os.environ, "LANG2SYM_PURE": "1"},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert child.returncode == 0, child.stderr
+    return {unit: tuple(w) for unit, w in json.loads(child.stdout).items()}
+
+
+def test_the_counts_come_from_python_code(works):
+    assert all(w1 > 0 for w1, _, _ in works.values())
+
+
+@pytest.mark.parametrize("unit", SHAPES)
+def test_work_grows_in_proportion_to_the_text(works, unit):
+    """Work w at k, 2k and 4k copies of the unit: for w = a + b*n the second step costs twice the first; a
+    quadratic term makes it up to four times (a fixed cost cancels)."""
+    w1, w2, w4 = works[unit]
     growth = (w4 - w2) / (w2 - w1)
     assert growth < 2.15, f"doubling the text again costs {growth:.2f}x the first doubling: not linear"
 
@@ -87,3 +121,10 @@ def test_counts_replace_each_other_instead_of_multiplying(sym):
     # Multiplying, these 31 words gave 2*3*4*2*3 ** 3 symbols (over 10**6); now the last count holds.
     assert sym("turn left" + " twice three times four times 2 times 3 times" * 3) == ["L"] * 3
     assert sym("turn left twice, three times") == ["L", "L"]  # after a comma the count has no action
+
+
+if __name__ == "__main__":  # the child of ``works``: the counts of every shape, as JSON
+    assert _engine.ENGINE == "pure" and not _engine.loaded_compiled()
+    one = lang2sym.Symbolizer()
+    print(json.dumps({unit: _works(one, unit) for unit in SHAPES}))
+    assert not _engine.loaded_compiled()

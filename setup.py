@@ -1,0 +1,40 @@
+"""Builds the symbolizer's hot modules with mypyc; their sources stay plain, type-hinted Python.
+
+``pip install .`` compiles the modules that ``lang2sym/_engine.py`` lists (mypyc comes from pyproject.toml's
+pinned build requirements). With ``LANG2SYM_PURE_BUILD=1`` the package installs as pure Python: the same
+results (the golden test runs on both), about half the speed (``benchmarks/symbolize.py``). At run time
+``LANG2SYM_PURE=1`` ignores the compiled modules.
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+from pathlib import Path
+
+from setuptools import setup
+
+
+def compiled_modules() -> list[str]:
+    """The paths of the modules in ``lang2sym/_engine.py``'s ``COMPILED`` (read, not imported)."""
+    tree = ast.parse((Path(__file__).parent / "lang2sym" / "_engine.py").read_text(encoding="utf-8"))
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "COMPILED" for t in node.targets):
+            return [f"lang2sym/{m.replace('.', '/')}.py" for m in ast.literal_eval(node.value)]
+    raise SystemExit("setup.py: no COMPILED list in lang2sym/_engine.py")
+
+
+def ext_modules() -> list:
+    if os.environ.get("LANG2SYM_PURE_BUILD", "0") not in ("", "0"):
+        return []
+    from mypyc.build import mypycify  # a build requirement: a build without it should fail, not go slow
+
+    return mypycify(
+        ["--ignore-missing-imports", "--follow-imports=silent", *compiled_modules()],
+        opt_level="2",
+        multi_file=True,
+    )
+
+
+if __name__ == "__main__":  # setuptools runs this file as __main__; tests import compiled_modules()
+    setup(ext_modules=ext_modules())

@@ -1,0 +1,127 @@
+"""The compiled engine (setup.py, lang2sym/_engine.py): built by the test command, used all together or not at
+all, never older than its sources, and giving the pure-Python engine's answers."""
+
+from __future__ import annotations
+
+import json
+import os
+import runpy
+import subprocess
+import sys
+from pathlib import Path
+
+from lang2sym import _engine, datasets
+
+ROOT = Path(__file__).resolve().parents[2]
+#: a few hundred dataset texts and some with every kind of cue
+TEXTS = [e["text"] for e in list(datasets.iter_entries())[::9]] + [
+    "go straight and, uh, I think it's the second left",
+    "take the the second left no the third, then maybe right",
+    "turn left I mean right twice, don't take the stairs",
+]
+
+
+def test_setup_compiles_the_modules_the_engine_lists():
+    listed = runpy.run_path(str(ROOT / "setup.py"), run_name="setup")["compiled_modules"]()
+    assert listed == [f"lang2sym/{m.replace('.', '/')}.py" for m in _engine.COMPILED]
+    assert all((ROOT / p).is_file() for p in listed)
+
+
+def test_the_test_command_runs_the_compiled_engine(symbolizer):
+    """``make test`` installs the compiled engine; a run with LANG2SYM_PURE=1 must get the pure one."""
+    symbolizer("go left")
+    if os.environ.get("LANG2SYM_PURE", "0") not in ("", "0"):
+        assert (_engine.ENGINE, _engine.loaded_compiled()) == ("pure", [])
+        return
+    assert _engine.ENGINE == "compiled", "the package was installed as pure Python (LANG2SYM_PURE_BUILD?)"
+    assert _engine.loaded_compiled() == list(_engine.COMPILED)
+    assert _engine.unusable() is None
+
+
+def test_the_pure_engine_gives_the_same_answers(symbolizer):
+    script = (
+        "import json, sys\n"
+        "from lang2sym import Symbolizer, _engine\n"
+        "s = Symbolizer()\n"
+        "out = [g.to_dict() for g in s.pipe(json.loads(sys.stdin.read()))]\n"
+        "assert _engine.ENGINE == 'pure' and not _engine.loaded_compiled(), _engine.loaded_compiled()\n"
+        "print(json.dumps(out))\n"
+    )
+    child = subprocess.run(
+        [sys.executable, "-c", script],
+        input=json.dumps(TEXTS),
+        env={**os.environ, "LANG2SYM_PURE": "1"},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert child.returncode == 0, child.stderr
+    here = json.loads(json.dumps([g.to_dict() for g in symbolizer.pipe(TEXTS)]))
+    assert json.loads(child.stdout) == here
+
+
+def _fake_package(tmp_path: Path, missing: str | None = None) -> Path:
+    """A checkout (pyproject.toml beside the package) with every engine module and a compiled file of each."""
+    (tmp_path / "pyproject.toml").write_text("")
+    package = tmp_path / "lang2sym"
+    suffix = _engine.importlib.machinery.EXTENSION_SUFFIXES[0]
+    for m in _engine.COMPILED:
+        py = _engine.source(m, package)
+        py.parent.mkdir(parents=True, exist_ok=True)
+        py.write_text("")
+        os.utime(py, (1_000_000, 1_000_000))
+        if m != missing:
+            py.with_name(py.stem + suffix).write_bytes(b"")
+    return package
+
+
+def test_fresh_compiled_files_are_used(tmp_path):
+    assert _engine.unusable(_fake_package(tmp_path)) is None
+
+
+def test_a_source_edited_after_the_build_turns_the_whole_engine_pure(tmp_path):
+    package = _fake_package(tmp_path)
+    os.utime(_engine.source("symbolizer.scan", package))  # now: after the compiled files
+    assert _engine.unusable(package) == "lang2sym/symbolizer/scan.py changed after it was compiled"
+
+
+def test_a_module_without_its_compiled_file_turns_the_whole_engine_pure(tmp_path):
+    package = _fake_package(tmp_path, missing="disfluency.repair")
+    assert _engine.unusable(package) == "lang2sym/disfluency/repair.py has no compiled file beside it"
+
+
+def test_an_installed_package_is_not_judged_by_file_times(tmp_path):
+    package = _fake_package(tmp_path)
+    (tmp_path / "pyproject.toml").unlink()
+    os.utime(_engine.source("lexicon", package))
+    assert _engine.unusable(package) is None
+
+
+def test_no_compiled_files_is_the_pure_engine_without_a_warning(tmp_path):
+    package = _fake_package(tmp_path)
+    for so in package.rglob("*" + _engine.importlib.machinery.EXTENSION_SUFFIXES[0]):
+        so.unlink()
+    assert _engine.unusable(package) is None
+
+
+def test_a_stale_engine_warns_and_runs_pure(tmp_path):
+    """In a child whose engine finds a stale file: the warning names it and nothing compiled is loaded."""
+    script = (
+        "import warnings, os, sys\n"
+        "from pathlib import Path\n"
+        "import lang2sym._engine as e\n"
+        "e.unusable = lambda package=None: 'lang2sym/lexicon.py changed after it was compiled'\n"
+        "with warnings.catch_warnings(record=True) as seen:\n"
+        "    warnings.simplefilter('always')\n"
+        "    assert e._choose() == 'pure'\n"
+        "print(seen[0].message)\n"
+        "from lang2sym import symbolize\n"
+        "symbolize('go left')\n"
+        "assert not e.loaded_compiled(), e.loaded_compiled()\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "LANG2SYM_PURE"}
+    child = subprocess.run(
+        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert child.returncode == 0, child.stderr
+    assert "lang2sym/lexicon.py changed after it was compiled; running the pure-Python engine" in child.stdout
