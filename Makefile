@@ -55,7 +55,7 @@ demo: $(DEMO_STAMP)
 	$(VENV)/bin/lang2sym dataset eval --split test --origin written
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check lang2sym cli tests benchmarks datasets
+	$(VENV)/bin/ruff check lang2sym cli tests benchmarks datasets setup.py
 
 test: $(STAMP) system-deps lint
 	$(VENV)/bin/lang2sym dataset validate
