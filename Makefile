@@ -14,8 +14,10 @@ ENGINE := setup.py lang2sym/_engine.py $(wildcard lang2sym/lexicon.py lang2sym/f
   lang2sym/disfluency/*.py)
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
-# The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only, built as pure
-# Python, so the golden test also checks the uncompiled engine) and runs the component, golden and API tests. spaCy 3.7's thinc 8.2 is built against numpy 1, and its CLI imports click,
+# The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only) and runs the
+# component, golden and API tests on the pure-Python engine (LANG2SYM_PURE=1), so the golden test checks both
+# engines. Its editable install builds nothing (LANG2SYM_PURE_BUILD=1): the compiled files in the tree are
+# .venv's. spaCy 3.7's thinc 8.2 is built against numpy 1, and its CLI imports click,
 # which newer typer no longer installs: hence numpy<2, pandas<3 (pandas 3 needs numpy 2) and click.
 SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
@@ -62,7 +64,7 @@ test: $(STAMP) system-deps lint
 	$(PY) -m pytest
 	$(MAKE) --no-print-directory test-spacy-lowest
 
-$(LOW)/.installed: pyproject.toml $(ENGINE)
+$(LOW)/.installed: pyproject.toml
 	python3 -m venv $(LOW)
 	LANG2SYM_PURE_BUILD=1 $(LOW)/bin/python -m pip install --quiet --disable-pip-version-check "spacy==$(SPACY_LOWEST)" "numpy<2" \
 	  "pandas<3" click pytest hypothesis -e .
@@ -70,8 +72,7 @@ $(LOW)/.installed: pyproject.toml $(ENGINE)
 
 test-spacy-lowest: $(LOW)/.installed
 	$(LOW)/bin/python -c "import spacy; assert spacy.__version__ == '$(SPACY_LOWEST)', spacy.__version__"
-	$(LOW)/bin/python -c "from lang2sym import _engine; assert _engine.ENGINE == 'pure', _engine.ENGINE"
-	$(LOW)/bin/python -m pytest -q -p no:cacheprovider $(LOW_TESTS)
+	LANG2SYM_PURE=1 $(LOW)/bin/python -m pytest -q -p no:cacheprovider $(LOW_TESTS) tests/package/test_engine.py
 
 bench: $(STAMP)
 	$(PY) benchmarks/symbolize.py

@@ -24,9 +24,22 @@ def compiled_modules() -> list[str]:
     raise SystemExit("setup.py: no COMPILED list in lang2sym/_engine.py")
 
 
+def remove_old_builds(root: Path) -> None:
+    """Delete the compiled files an earlier in-place build (``pip install -e .``) left beside the sources:
+    a module no longer compiled would otherwise still load its old extension, linked to a shared library
+    that is gone."""
+    for old in [
+        *root.glob("*__mypyc.*"),
+        *(root / "lang2sym").rglob("*.so"),
+        *(root / "lang2sym").rglob("*.pyd"),
+    ]:
+        old.unlink()
+
+
 def ext_modules() -> list:
     if os.environ.get("LANG2SYM_PURE_BUILD", "0") not in ("", "0"):
-        return []
+        return []  # and the tree's compiled files stay: they may be another environment's
+    remove_old_builds(Path(__file__).parent)
     from mypyc.build import mypycify  # a build requirement: a build without it should fail, not go slow
 
     return mypycify(

@@ -4,8 +4,9 @@ pure Python.
 The compiled modules are extension files beside their sources, and Python imports an extension before a
 source of the same name. So when a source is edited in a checkout and not rebuilt, the edit would have no
 effect. To rule that out, this module (imported first by ``lang2sym/__init__.py``) serves every one of these
-modules from its source, with a warning, when any compiled file is older than its source or missing beside
-compiled others (compiled modules call each other directly, so they are used all together or not at all).
+modules from its source, with a warning, when any compiled file is older than its source, missing beside
+compiled others, or left from an earlier build (compiled modules call each other directly, so they are used
+all together or not at all).
 ``LANG2SYM_PURE=1`` asks for the pure-Python engine on purpose (the line-counting test needs it).
 """
 
@@ -21,6 +22,11 @@ from pathlib import Path
 
 #: the modules setup.py compiles (it reads this list)
 COMPILED = (
+    "records",
+    "rules",
+    "categories",
+    "guidance",
+    "extensions",
     "lexicon",
     "features",
     "symbolizer.assemble",
@@ -43,6 +49,7 @@ COMPILED = (
     "disfluency.uncertainty",
 )
 PACKAGE = Path(__file__).parent
+_SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 
 
 def source(module: str, package: Path = PACKAGE) -> Path:
@@ -53,7 +60,7 @@ def source(module: str, package: Path = PACKAGE) -> Path:
 def extension(module: str, package: Path = PACKAGE) -> Path | None:
     """The compiled file of a module in :data:`COMPILED`, if there is one."""
     base = package.joinpath(*module.split("."))
-    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+    for suffix in _SUFFIXES:
         path = base.with_name(base.name + suffix)
         if path.exists():
             return path
@@ -68,6 +75,10 @@ def unusable(package: Path = PACKAGE) -> str | None:
     missing = [m for m, path in built.items() if path is None]
     if missing:
         return f"lang2sym/{source(missing[0], package).relative_to(package)} has no compiled file beside it"
+    for folder in {source(m, package).parent for m in COMPILED}:
+        for path in folder.iterdir():
+            if path.name.endswith(_SUFFIXES) and path not in built.values():
+                return f"lang2sym/{path.relative_to(package)} is left from an earlier build"
     if not (package.parent / "pyproject.toml").is_file():
         return None  # an installed package: its sources do not change (and pip's file times say nothing)
     for m, path in built.items():
@@ -77,14 +88,14 @@ def unusable(package: Path = PACKAGE) -> str | None:
 
 
 class _SourceFinder(importlib.abc.MetaPathFinder):
-    """Finds the modules of :data:`COMPILED` as their ``.py`` sources."""
-
-    def __init__(self) -> None:
-        self.names = {f"{__package__}.{m}": source(m) for m in COMPILED}
+    """Finds every module of the package that is a ``.py`` file as that file, whatever lies beside it."""
 
     def find_spec(self, fullname, path=None, target=None):
-        found = self.names.get(fullname)
-        return importlib.util.spec_from_file_location(fullname, found) if found is not None else None
+        prefix = f"{__package__}."
+        if not fullname.startswith(prefix):
+            return None
+        found = source(fullname[len(prefix) :])
+        return importlib.util.spec_from_file_location(fullname, found) if found.is_file() else None
 
 
 def _choose() -> str:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .records import reduce_frozen
+
 #: Categories read by the disfluency detectors.
 CUE_CATEGORIES = {
     "filler": "a filled pause (uh, um): hesitation",
@@ -145,6 +147,9 @@ class Scope:
     direction: str
     max_scope: int | None = None
     terminated_by: tuple[str, ...] = ()
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
 
 
 #: The scope a rule of each cue category has when it declares none, and the directions it may declare.

@@ -30,6 +30,8 @@ from typing import Any
 from spacy.tokens import Doc
 from spacy.tokens.underscore import Underscore
 
+from .records import reduce_frozen
+
 FEATURES = "l2s_features"
 MARKUP = "l2s_markup"
 HESITATIONS = "l2s_hesitations"
@@ -48,6 +50,9 @@ class DocField:
     name: str
     type: str
     holds: str
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
 
 
 FIELDS = {

@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from .records import reduce_frozen
+
 if TYPE_CHECKING:  # pragma: no cover
     from .audio.types import AudioInfo
     from .trust import TrustConfig
@@ -30,6 +32,9 @@ class Cue:
     pause_s: float | None = None
     start_s: float | None = None  # audio cues: when the pause starts and ends, in seconds
     end_s: float | None = None
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -65,6 +70,9 @@ class Symbol:
     rule: str
     cues: tuple[int, ...] = ()
 
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "direction": self.direction,
@@ -85,6 +93,9 @@ class Landmark:
     start: int
     end: int
 
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
     def to_dict(self) -> dict[str, Any]:
         return {"text": self.text, "start": self.start, "end": self.end}
 
@@ -104,6 +115,9 @@ class Guidance:
     tau_h: float | None = field(default=None)
     audio: AudioInfo | None = None
 
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
     @property
     def directions(self) -> list[str]:
         """The symbols' directions, e.g. ``["U", "U", "L"]``."""
@@ -115,7 +129,7 @@ class Guidance:
 
     def to_dict(self) -> dict[str, Any]:
         """The CLI's JSON record (without input fields): flat symbol and confidence lists plus the details."""
-        out = {
+        out: dict[str, Any] = {
             "text": self.text,
             "symbols": self.directions,
             "confidence": [round(c, 6) for c in self.confidences],

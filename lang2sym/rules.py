@@ -33,6 +33,7 @@ from .categories import (  # noqa: F401  (re-exported: the categories' home is l
     Scope,
 )
 from .jsonl import file_lines, json_error
+from .records import reduce_frozen
 
 _SCHEMA: dict[str, tuple[type | tuple[type, ...], bool]] = {
     "id": (str, True),
@@ -74,6 +75,9 @@ class Rule:
     terminated_by: tuple[str, ...] | None = None
     comment: str = ""
     pattern: re.Pattern | None = field(default=None, compare=False, repr=False)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "<rule>") -> Rule:

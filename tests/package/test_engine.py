@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import pickle
 import runpy
 import subprocess
 import sys
@@ -33,7 +34,8 @@ def test_the_test_command_runs_the_compiled_engine(symbolizer):
     if os.environ.get("LANG2SYM_PURE", "0") not in ("", "0"):
         assert (_engine.ENGINE, _engine.loaded_compiled()) == ("pure", [])
         return
-    assert _engine.ENGINE == "compiled", "the package was installed as pure Python (LANG2SYM_PURE_BUILD?)"
+    why = _engine.unusable() or "the package was installed as pure Python (LANG2SYM_PURE_BUILD)"
+    assert _engine.ENGINE == "compiled", why
     assert _engine.loaded_compiled() == list(_engine.COMPILED)
     assert _engine.unusable() is None
 
@@ -90,6 +92,22 @@ def test_a_module_without_its_compiled_file_turns_the_whole_engine_pure(tmp_path
     assert _engine.unusable(package) == "lang2sym/disfluency/repair.py has no compiled file beside it"
 
 
+def test_a_compiled_file_left_from_an_earlier_build_turns_the_whole_engine_pure(tmp_path):
+    package = _fake_package(tmp_path)
+    suffix = _engine.importlib.machinery.EXTENSION_SUFFIXES[0]
+    (package / ("trust" + suffix)).write_bytes(b"")  # trust.py is not compiled (any more)
+    assert _engine.unusable(package) == f"lang2sym/trust{suffix} is left from an earlier build"
+
+
+def test_setup_removes_the_files_of_earlier_builds(tmp_path):
+    remove = runpy.run_path(str(ROOT / "setup.py"), run_name="setup")["remove_old_builds"]
+    package = _fake_package(tmp_path)
+    (tmp_path / "0db4adb031372b215554__mypyc.cpython-311-x86_64-linux-gnu.so").write_bytes(b"")
+    remove(tmp_path)
+    assert not [p for p in tmp_path.rglob("*") if ".so" in p.name or p.suffix == ".pyd"]
+    assert _engine.source("lexicon", package).is_file()
+
+
 def test_an_installed_package_is_not_judged_by_file_times(tmp_path):
     package = _fake_package(tmp_path)
     (tmp_path / "pyproject.toml").unlink()
@@ -125,3 +143,15 @@ def test_a_stale_engine_warns_and_runs_pure(tmp_path):
     )
     assert child.returncode == 0, child.stderr
     assert "lang2sym/lexicon.py changed after it was compiled; running the pure-Python engine" in child.stdout
+
+
+def test_frozen_records_survive_pickling(symbolizer):
+    """spaCy's n_process pickles Docs with their Guidance; a compiled frozen dataclass needs __reduce__."""
+    from lang2sym.categories import SCOPE_DEFAULTS
+    from lang2sym.extensions import FIELDS, GUIDANCE
+    from lang2sym.rules import RuleSet
+
+    g = symbolizer("go straight and, uh, I think it's the second left")
+    rule = next(iter(RuleSet.default()))
+    for record in (g, g.symbols[0], g.cues[0], rule, SCOPE_DEFAULTS["uncertainty"][0], FIELDS[GUIDANCE]):
+        assert pickle.loads(pickle.dumps(record)) == record
