@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 
 from setuptools import setup
+from setuptools.command.build_ext import build_ext
 
 
 def compiled_modules() -> list[str]:
@@ -25,9 +26,8 @@ def compiled_modules() -> list[str]:
 
 
 def remove_old_builds(root: Path) -> None:
-    """Delete the compiled files an earlier in-place build (``pip install -e .``) left beside the sources:
-    a module no longer compiled would otherwise still load its old extension, linked to a shared library
-    that is gone."""
+    """Delete the compiled files an earlier build left under ``root``: a module no longer compiled would
+    otherwise still load its old extension, linked to a shared library that is gone."""
     for old in [
         *root.glob("*__mypyc.*"),
         *(root / "lang2sym").rglob("*.so"),
@@ -36,10 +36,18 @@ def remove_old_builds(root: Path) -> None:
         old.unlink()
 
 
+class BuildAfresh(build_ext):
+    """Removes what the previous build left where this one writes: the tree for an in-place build (``pip
+    install -e .``), setuptools' ``build/lib...`` folder for a wheel (which would pack the old files too)."""
+
+    def run(self) -> None:
+        remove_old_builds(Path(__file__).parent if self.inplace else Path(self.build_lib))
+        super().run()
+
+
 def ext_modules() -> list:
     if os.environ.get("LANG2SYM_PURE_BUILD", "0") not in ("", "0"):
         return []  # and the tree's compiled files stay: they may be another environment's
-    remove_old_builds(Path(__file__).parent)
     from mypyc.build import mypycify  # a build requirement: a build without it should fail, not go slow
 
     return mypycify(
@@ -50,4 +58,4 @@ def ext_modules() -> list:
 
 
 if __name__ == "__main__":  # setuptools runs this file as __main__; tests import compiled_modules()
-    setup(ext_modules=ext_modules())
+    setup(ext_modules=ext_modules(), cmdclass={"build_ext": BuildAfresh})

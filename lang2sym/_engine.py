@@ -22,7 +22,7 @@ from pathlib import Path
 
 #: the modules setup.py compiles (it reads this list)
 COMPILED = (
-    "records",
+    "frozen",
     "rules",
     "categories",
     "guidance",

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .records import reduce_frozen
+from .frozen import reduce_frozen
 
 #: Categories read by the disfluency detectors.
 CUE_CATEGORIES = {

@@ -30,7 +30,7 @@ from typing import Any
 from spacy.tokens import Doc
 from spacy.tokens.underscore import Underscore
 
-from .records import reduce_frozen
+from .frozen import reduce_frozen
 
 FEATURES = "l2s_features"
 MARKUP = "l2s_markup"

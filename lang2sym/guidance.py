@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from .records import reduce_frozen
+from .frozen import reduce_frozen
 
 if TYPE_CHECKING:  # pragma: no cover
     from .audio.types import AudioInfo

@@ -32,8 +32,8 @@ from .categories import (  # noqa: F401  (re-exported: the categories' home is l
     SCOPE_DEFAULTS,
     Scope,
 )
+from .frozen import reduce_frozen
 from .jsonl import file_lines, json_error
-from .records import reduce_frozen
 
 _SCHEMA: dict[str, tuple[type | tuple[type, ...], bool]] = {
     "id": (str, True),

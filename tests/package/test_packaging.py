@@ -1,5 +1,7 @@
-"""The wheel carries the rules and the Lang2Sym data: a plain (non-editable) install works anywhere."""
+"""The wheel carries the rules, the Lang2Sym data and the compiled engine: a plain (non-editable) install
+works anywhere."""
 
+import importlib.machinery
 import subprocess
 import sys
 import zipfile
@@ -34,6 +36,17 @@ def test_wheel_contents(wheel):
     assert not any(n.startswith(("cli/", "datasets/", "tests/")) for n in names)
 
 
+def test_wheel_holds_the_compiled_engine_and_nothing_older(wheel):
+    """One extension per module of lang2sym/_engine.py, one shared library, none from earlier builds."""
+    from lang2sym import _engine
+
+    suffix = importlib.machinery.EXTENSION_SUFFIXES[0]
+    names = [n for n in zipfile.ZipFile(wheel).namelist() if n.endswith(suffix)]
+    expected = {f"lang2sym/{m.replace('.', '/')}{suffix}" for m in _engine.COMPILED}
+    assert {n for n in names if n.startswith("lang2sym/")} == expected
+    assert len([n for n in names if "__mypyc" in n]) == 1
+
+
 def test_wheel_holds_every_subpackage(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     packages = [p.parent.relative_to(ROOT).as_posix() for p in (ROOT / "lang2sym").rglob("__init__.py")]
@@ -49,8 +62,9 @@ def test_plain_install_loads_data_and_symbolizes(wheel, tmp_path):
         capture_output=True,
     )
     code = (
-        "import lang2sym, sys; from lang2sym import datasets, symbolize; "
+        "import lang2sym, sys; from lang2sym import _engine, datasets, symbolize; "
         "assert lang2sym.__file__.startswith(sys.argv[1]), lang2sym.__file__; "
+        "assert _engine.ENGINE == 'compiled', _engine.unusable(); "
         "df = datasets.load(); plan = datasets.load_floorplan('school'); "
         "from lang2sym.realizer import realize; realize(['U', 'L'], rng=1); "
         "print(len(df), len(datasets.floorplan_names()), symbolize('take the second left').directions)"
