@@ -64,9 +64,9 @@ app.add_typer(sim_app, name="sim")
 
 def _print_version(value: bool) -> None:
     if value:
-        from lang2sym import __version__
+        from lang2sym import __version__, _engine
 
-        typer.echo(f"lang2sym {__version__}")
+        typer.echo(f"lang2sym {__version__} ({_engine.ENGINE} engine)")
         raise typer.Exit()
 
 

@@ -62,11 +62,11 @@ def test_summary_is_plural_only_when_it_should_be(tmp_path, lines, summary, code
     assert run("symbolize", "--input", jsonl).stderr == "lang2sym symbolize: 2 records, 1 bad\n"
 
 
-def test_version():
-    from lang2sym import __version__
+def test_version_names_the_engine():
+    from lang2sym import __version__, _engine
 
     result = run("--version")
-    assert result.exit_code == 0 and result.stdout == f"lang2sym {__version__}\n"
+    assert result.exit_code == 0 and result.stdout == f"lang2sym {__version__} ({_engine.ENGINE} engine)\n"
 
 
 @pytest.mark.parametrize(
