@@ -8,10 +8,9 @@ STAMP  := $(VENV)/.installed
 # installs everything.
 DEMO_STAMP := $(VENV)/.installed-demo
 DEMO_EXTRAS := audio
-# The symbolizer's hot modules are compiled by mypyc at install (setup.py); when one of them changes, the
-# install is redone so the compiled files never lag behind their sources (the list is in lang2sym/_engine.py).
-ENGINE := setup.py lang2sym/_engine.py $(wildcard lang2sym/lexicon.py lang2sym/features.py lang2sym/symbolizer/*.py \
-  lang2sym/disfluency/*.py)
+# The hot modules (the list is in lang2sym/_engine.py) are compiled by mypyc at install (setup.py); when a
+# module of their folders changes, the install is redone, so the compiled files never lag behind the sources.
+ENGINE := setup.py $(wildcard lang2sym/*.py lang2sym/symbolizer/*.py lang2sym/disfluency/*.py)
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
 # The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only) and runs the
@@ -66,8 +65,8 @@ test: $(STAMP) system-deps lint
 
 $(LOW)/.installed: pyproject.toml
 	python3 -m venv $(LOW)
-	LANG2SYM_PURE_BUILD=1 $(LOW)/bin/python -m pip install --quiet --disable-pip-version-check "spacy==$(SPACY_LOWEST)" "numpy<2" \
-	  "pandas<3" click pytest hypothesis -e .
+	LANG2SYM_PURE_BUILD=1 $(LOW)/bin/python -m pip install --quiet --disable-pip-version-check \
+	  "spacy==$(SPACY_LOWEST)" "numpy<2" "pandas<3" click pytest hypothesis -e .
 	touch $@
 
 test-spacy-lowest: $(LOW)/.installed

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Sequence
-from functools import cached_property
 from itertools import accumulate
 
 from ..categories import SCOPE_DEFAULTS, Scope
@@ -266,39 +265,55 @@ class _Targets:
 class _TokenIndex:
     """Prefix and suffix arrays over a Doc's tokens (``removed`` ones aside), each built on first use, so
     that every cue's look back or ahead costs O(1) however long the text is. Each has ``len(f) + 1``
-    entries, for token positions ``0..len(f)``."""
+    entries, for token positions ``0..len(f)``. (Not ``functools.cached_property``: in a class compiled by
+    mypyc it computes on every access, which made assembly quadratic.)"""
 
     def __init__(self, f: TokenFeatures, removed: set[int], clause_words: frozenset[str]):
         self.f, self.removed, self.clause_words = f, removed, clause_words
+        self._sentence_end: list[int] | None = None
+        self._last_boundary: list[int] | None = None
+        self._last_word: list[int] | None = None
+        self._next_kept: list[int] | None = None
+        self._next_unremoved: list[int] | None = None
 
-    @cached_property
+    @property
     def sentence_end(self) -> list[int]:
         """[i] = the index just after the last token of token ``i``'s sentence (where the next one opens)."""
-        f = self.f
-        opens = first_from(len(f), lambda j: f.sent_start[j] == j)
-        return [*opens[1:], len(f)]
+        if self._sentence_end is None:
+            f = self.f
+            opens = first_from(len(f), lambda j: f.sent_start[j] == j)
+            self._sentence_end = [*opens[1:], len(f)]
+        return self._sentence_end
 
-    @cached_property
+    @property
     def last_boundary(self) -> list[int]:
         """[i] = the last kept token before ``i`` that is punctuation or a clause word, or -1."""
-        f, removed, clause_words = self.f, self.removed, self.clause_words
-        return last_before(
-            len(f), lambda j: j not in removed and bool(f.masks[j] & PUNCT or f.norms[j] in clause_words)
-        )
+        if self._last_boundary is None:
+            f, removed, clause_words = self.f, self.removed, self.clause_words
+            self._last_boundary = last_before(
+                len(f), lambda j: j not in removed and bool(f.masks[j] & PUNCT or f.norms[j] in clause_words)
+            )
+        return self._last_boundary
 
-    @cached_property
+    @property
     def last_word(self) -> list[int]:
         """[i] = the last kept token before ``i`` that is not punctuation, or -1."""
-        f, removed = self.f, self.removed
-        return last_before(len(f), lambda j: j not in removed and not f.masks[j] & PUNCT)
+        if self._last_word is None:
+            f, removed = self.f, self.removed
+            self._last_word = last_before(len(f), lambda j: j not in removed and not f.masks[j] & PUNCT)
+        return self._last_word
 
-    @cached_property
+    @property
     def next_kept(self) -> list[int]:
         """[i] = the first token from ``i`` on that is kept and not whitespace, or ``len(f)``."""
-        f, removed = self.f, self.removed
-        return first_from(len(f), lambda j: j not in removed and not f.masks[j] & SPACE)
+        if self._next_kept is None:
+            f, removed = self.f, self.removed
+            self._next_kept = first_from(len(f), lambda j: j not in removed and not f.masks[j] & SPACE)
+        return self._next_kept
 
-    @cached_property
+    @property
     def next_unremoved(self) -> list[int]:
         """[i] = the first token from ``i`` on that is kept, or ``len(f)``."""
-        return first_from(len(self.f), lambda j: j not in self.removed)
+        if self._next_unremoved is None:
+            self._next_unremoved = first_from(len(self.f), lambda j: j not in self.removed)
+        return self._next_unremoved

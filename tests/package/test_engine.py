@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import re
 import runpy
 import subprocess
 import sys
@@ -155,3 +156,15 @@ def test_frozen_records_survive_pickling(symbolizer):
     rule = next(iter(RuleSet.default()))
     for record in (g, g.symbols[0], g.cues[0], rule, SCOPE_DEFAULTS["uncertainty"][0], FIELDS[GUIDANCE]):
         assert pickle.loads(pickle.dumps(record)) == record
+
+
+def test_compiled_modules_do_not_use_cached_property():
+    """mypyc compiles a class to one without ``__dict__``, where ``functools.cached_property`` computes on
+    every access: assembly's O(n) prefix arrays, built once per Doc in Python, were built once per cue
+    when compiled (quadratic; benchmarks/adversarial.py found it). The line-counting linearity test runs pure
+    Python and cannot see such a difference, so this one names the construct."""
+    decorated = re.compile(r"^\s*@(functools\.)?cached_property\b", re.M)
+    offenders = [
+        m for m in _engine.COMPILED if decorated.search(_engine.source(m).read_text(encoding="utf-8"))
+    ]
+    assert offenders == []
