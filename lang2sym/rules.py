@@ -32,6 +32,7 @@ from .categories import (  # noqa: F401  (re-exported: the categories' home is l
     SCOPE_DEFAULTS,
     Scope,
 )
+from .frozen import reduce_frozen
 from .jsonl import file_lines, json_error
 
 _SCHEMA: dict[str, tuple[type | tuple[type, ...], bool]] = {
@@ -74,6 +75,9 @@ class Rule:
     terminated_by: tuple[str, ...] | None = None
     comment: str = ""
     pattern: re.Pattern | None = field(default=None, compare=False, repr=False)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "<rule>") -> Rule:
