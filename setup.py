@@ -51,7 +51,8 @@ def ext_modules() -> list:
     from mypyc.build import mypycify  # a build requirement: a build without it should fail, not go slow
 
     return mypycify(
-        ["--ignore-missing-imports", "--follow-imports=silent", *compiled_modules()],
+        # skip: analyse only the listed files. Following imports took minutes in a venv with torch installed.
+        ["--ignore-missing-imports", "--follow-imports=skip", *compiled_modules()],
         opt_level="2",
         multi_file=True,
     )
