@@ -3,6 +3,7 @@ all, never older than its sources, and giving the pure-Python engine's answers."
 
 from __future__ import annotations
 
+import importlib.machinery
 import json
 import os
 import pickle
@@ -15,6 +16,7 @@ from pathlib import Path
 from lang2sym import _engine, datasets
 
 ROOT = Path(__file__).resolve().parents[2]
+SUFFIX = importlib.machinery.EXTENSION_SUFFIXES[0]  # the extension file ending this Python builds
 #: a few hundred dataset texts and some with every kind of cue
 TEXTS = [e["text"] for e in list(datasets.iter_entries())[::9]] + [
     "go straight and, uh, I think it's the second left",
@@ -67,14 +69,13 @@ def _fake_package(tmp_path: Path, missing: str | None = None) -> Path:
     """A checkout (pyproject.toml beside the package) with every engine module and a compiled file of each."""
     (tmp_path / "pyproject.toml").write_text("")
     package = tmp_path / "lang2sym"
-    suffix = _engine.importlib.machinery.EXTENSION_SUFFIXES[0]
     for m in _engine.COMPILED:
         py = _engine.source(m, package)
         py.parent.mkdir(parents=True, exist_ok=True)
         py.write_text("")
         os.utime(py, (1_000_000, 1_000_000))
         if m != missing:
-            py.with_name(py.stem + suffix).write_bytes(b"")
+            py.with_name(py.stem + SUFFIX).write_bytes(b"")
     return package
 
 
@@ -95,9 +96,8 @@ def test_a_module_without_its_compiled_file_turns_the_whole_engine_pure(tmp_path
 
 def test_a_compiled_file_left_from_an_earlier_build_turns_the_whole_engine_pure(tmp_path):
     package = _fake_package(tmp_path)
-    suffix = _engine.importlib.machinery.EXTENSION_SUFFIXES[0]
-    (package / ("trust" + suffix)).write_bytes(b"")  # trust.py is not compiled (any more)
-    assert _engine.unusable(package) == f"lang2sym/trust{suffix} is left from an earlier build"
+    (package / ("trust" + SUFFIX)).write_bytes(b"")  # trust.py is not compiled (any more)
+    assert _engine.unusable(package) == f"lang2sym/trust{SUFFIX} is left from an earlier build"
 
 
 def test_setup_removes_the_files_of_earlier_builds(tmp_path):
@@ -118,7 +118,7 @@ def test_an_installed_package_is_not_judged_by_file_times(tmp_path):
 
 def test_no_compiled_files_is_the_pure_engine_without_a_warning(tmp_path):
     package = _fake_package(tmp_path)
-    for so in package.rglob("*" + _engine.importlib.machinery.EXTENSION_SUFFIXES[0]):
+    for so in package.rglob("*" + SUFFIX):
         so.unlink()
     assert _engine.unusable(package) is None
 
