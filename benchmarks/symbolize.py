@@ -121,8 +121,9 @@ def measure(run, texts: list[str]) -> tuple[float, float]:
 
 def component_shares(symbolizer, texts: list[str], rounds: int = 3) -> dict[str, float]:
     """CPU microseconds per text of each stage of ``symbolizer.nlp`` (the tokenizer, then each component; the
-    last one builds the Guidance), each the best of ``rounds`` passes over the same Docs."""
-    nlp = symbolizer.nlp
+    last one builds the Guidance), each the best of ``rounds`` passes over the same Docs, with the settings
+    of ``Symbolizer.pipe`` (no span groups)."""
+    nlp, settings = symbolizer.nlp, symbolizer.component_cfg()
     best: dict[str, float] = {}
 
     def clock(name: str, work):
@@ -135,7 +136,8 @@ def component_shares(symbolizer, texts: list[str], rounds: int = 3) -> dict[str,
     for _ in range(rounds):
         docs = clock("tokenizer", lambda: [nlp.make_doc(t) for t in texts])
         for name, component in nlp.pipeline:
-            docs = clock(name, lambda c=component, d=docs: [c(doc) for doc in d])
+            kwargs = settings.get(name, {})
+            docs = clock(name, lambda c=component, d=docs, k=kwargs: [c(doc, **k) for doc in d])
     return best
 
 

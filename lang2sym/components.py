@@ -87,11 +87,15 @@ class RuleComponent:
         raise NotImplementedError
 
     def __call__(self, doc):
+        return self._current_worker()(doc)
+
+    def _current_worker(self):
+        """The worker for the current rules (rebuilt when they changed since the last Doc)."""
         if self._version != self.store.version or self.worker is None:
             version = self.store.version
             self.worker = self._make_worker(self.store.lexicon)
             self._version = version
-        return self.worker(doc)
+        return self.worker
 
     @property
     def rules(self) -> RuleSet:
@@ -178,6 +182,11 @@ class SymbolizerComponent(RuleComponent):
 
     def _make_worker(self, lexicon):
         return GuidanceBuilder(lexicon, self.config, self.cues_key, self.phrases_key)
+
+    def __call__(self, doc, spans: bool = True):
+        """``spans=False`` (per call: ``nlp.pipe(texts, component_cfg={name: {"spans": False}})``) leaves the
+        span groups out, for a caller that only reads the Guidance, as :class:`lang2sym.Symbolizer` does."""
+        return self._current_worker()(doc, spans)
 
     def score(self, examples, **kwargs) -> dict:
         """Precision, recall and F1 of the cue and phrase spans against ``example.reference.spans``

@@ -14,8 +14,6 @@ the same result in any pipeline, with or without a sentencizer before them.
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import reduce
-from operator import or_
 
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 from spacy.tokens import Doc
@@ -47,17 +45,36 @@ class TokenFeatures:
     def __init__(self, doc: Doc, lexicon: Lexicon):
         n = len(doc)
         orths, spaces, starts, opens = doc.to_array(_ATTRS).T.tolist() if n else ([], [], [], [])
-        known, memo, vocab = lexicon.known_tokens.get, lexicon.token, doc.vocab
-        infos = [known(orth) or memo(orth, vocab) for orth in orths]
-        self.texts: list[str] = [info[0] for info in infos]
-        self.norms: list[str] = [info[1] for info in infos]
-        self.masks: list[int] = [info[2] for info in infos]
-        self.heads: list[int] = [info[3] for info in infos]
+        # One pass over the tokens, each looked up once: compiled, this loop is most of the features' cost.
+        known = lexicon.known_tokens
+        texts: list[str] = []
+        norms: list[str] = []
+        masks: list[int] = []
+        heads: list[int] = []
+        parts: list[str] = []  # the text's pieces: each token and its trailing space
+        present = 0
+        for orth, space in zip(orths, spaces, strict=True):
+            info = known.get(orth)
+            if info is None:
+                info = lexicon.token(orth, doc.vocab)
+            text, word, mask, head = info
+            texts.append(text)
+            norms.append(word)
+            masks.append(mask)
+            heads.append(head)
+            parts.append(text)
+            if space:
+                parts.append(" ")
+            present |= mask | head
+        self.texts: list[str] = texts
+        self.norms: list[str] = norms
+        self.masks: list[int] = masks
+        self.heads: list[int] = heads
         self.spaces: list[int] = spaces  # 1 where the token has a trailing space
         self.starts: list[int] = starts
-        self.text: str = "".join([t + " " if s else t for t, s in zip(self.texts, spaces, strict=True)])
+        self.text: str = "".join(parts)
         #: the categories and flags of any token, and the categories any phrase may start with
-        self.present: int = reduce(or_, self.masks, 0) | reduce(or_, self.heads, 0)
+        self.present: int = present
         self.lexicon = lexicon
         # 1 = opens a sentence, -1 (as an unsigned 64-bit number) = does not, 0 = not set
         self.own_sentences = n > 1 and not any(opens[1:]) and "sents" not in doc.user_hooks

@@ -64,28 +64,39 @@ class Symbolizer:
     """Turns guidance text into :class:`~lang2sym.guidance.Guidance`.
 
     ``config`` sets the affect values; ``rules`` is a :class:`~lang2sym.rules.RuleSet` or a path to a JSONL
-    rule file or directory (default: the shipped rules). ``self.nlp`` is the spaCy pipeline.
+    rule file or directory (default: the shipped rules). ``self.nlp`` is the spaCy pipeline: a Doc it makes
+    also has the cues and phrases as ``doc.spans``, which this class's own calls leave out (they return
+    only the Guidance, which is the same either way).
     """
 
     def __init__(self, config: TrustConfig | None = None, rules: RuleSet | str | Path | None = None):
         self.config = config or TrustConfig()
         self.rules = rules
         self.nlp = build_pipeline(self.config, rules)
-        from .extensions import GUIDANCE, get  # after build_pipeline has imported spaCy without torch
+        from . import components  # after build_pipeline has imported spaCy without torch
+        from .extensions import GUIDANCE, get
 
         self._guidance = lambda doc: get(doc, GUIDANCE)
+        self._symbolizer_name = components.PIPE_NAMES[-1]
 
     def __call__(self, text: str) -> Guidance:
-        return self._guidance(self.nlp(check_text(text)))
+        return self._guidance(self.nlp(check_text(text), component_cfg=self.component_cfg()))
 
     def pipe(self, texts: Iterable[str], batch_size: int = 256, n_process: int = 1) -> Iterator[Guidance]:
         """Symbolize many texts, in order. ``n_process > 1`` spreads batches over worker processes, each
         with a pipeline of this config and these rules (a RuleSet is sent to them whole)."""
         if n_process <= 1:
-            yield from map(self._guidance, self.nlp.pipe(map(check_text, texts), batch_size=batch_size))
+            settings = self.component_cfg()
+            docs = self.nlp.pipe(map(check_text, texts), batch_size=batch_size, component_cfg=settings)
+            yield from map(self._guidance, docs)
             return
         with self.workers(n_process) as pool:
             yield from pool.pipe(texts, batch_size)
+
+    def component_cfg(self) -> dict:
+        """The ``component_cfg`` of this class's calls: no span groups, since it returns Guidance, not the
+        Doc. A new dict each call, since spaCy's ``pipe`` adds its ``batch_size`` to the one it is given."""
+        return {self._symbolizer_name: {"spans": False}}
 
     @contextmanager
     def workers(self, n_process: int) -> Iterator[WorkerPool]:

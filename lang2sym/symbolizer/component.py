@@ -38,7 +38,8 @@ class GuidanceBuilder:
         self.cue_spans, self.phrase_spans = cue_spans, phrase_spans
         self._hashes: dict[int, tuple] = {}  # id(string store) -> (the store, {label: hash})
 
-    def __call__(self, doc: Doc) -> Doc:
+    def __call__(self, doc: Doc, spans: bool = True) -> Doc:
+        """Writes ``doc._.l2s_guidance``, and with ``spans`` the span groups whose keys are set."""
         f = features(doc, self.lexicon)
         markup = extensions.get(doc, extensions.MARKUP) or ()
         hesitations = extensions.get(doc, extensions.HESITATIONS) or ()
@@ -70,7 +71,7 @@ class GuidanceBuilder:
             scope_cues,
         )
         extensions.put(doc, extensions.GUIDANCE, guidance)
-        if self.cue_spans or self.phrase_spans:
+        if spans and (self.cue_spans or self.phrase_spans):
             label = self._labels(doc)
             if self.cue_spans:
                 doc.spans[self.cue_spans] = [

@@ -167,6 +167,19 @@ def test_span_keys_are_configurable_and_can_be_off():
     assert [s.label_ for s in doc.spans["mine"]] == ["hesitation"] and "lang2sym_phrases" not in doc.spans
 
 
+def test_spans_can_be_left_out_per_call_with_the_same_guidance(nlp, symbolizer):
+    """The Symbolizer's own calls skip the span groups (it returns only the Guidance); the Guidance is the
+    same as with them, and the pipeline called plainly still writes them."""
+    texts = [TEXT, "um go left", "go straight, then maybe the second right"]
+    off = list(nlp.pipe(texts, component_cfg={"lang2sym_symbolizer": {"spans": False}}))
+    on = list(nlp.pipe(texts))
+    assert all(not doc.spans for doc in off) and all("lang2sym_cues" in doc.spans for doc in on)
+    expected = [doc._.l2s_guidance.to_dict() for doc in on]
+    assert [doc._.l2s_guidance.to_dict() for doc in off] == expected
+    assert [g.to_dict() for g in symbolizer.pipe(texts)] == expected
+    assert [symbolizer(t).to_dict() for t in texts] == expected
+
+
 @pytest.mark.parametrize("key", ["lang2sym_cues", "lang2sym_phrases"])
 def test_displacy_shows_the_spans(nlp, key):
     html = displacy.render(nlp(TEXT), style="span", options={"spans_key": key})
