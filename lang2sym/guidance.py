@@ -33,6 +33,34 @@ class Cue:
     start_s: float | None = None  # audio cues: when the pause starts and ends, in seconds
     end_s: float | None = None
 
+    def __init__(
+        self,
+        type: str,
+        text: str,
+        start: int,
+        end: int,
+        rule: str,
+        symbols: tuple[int, ...] = (),
+        repair: tuple[int, int] | None = None,
+        interregnum: tuple[int, int] | None = None,
+        pause_s: float | None = None,
+        start_s: float | None = None,
+        end_s: float | None = None,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "type", type)
+        object.__setattr__(self, "text", text)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "rule", rule)
+        object.__setattr__(self, "symbols", symbols)
+        object.__setattr__(self, "repair", repair)
+        object.__setattr__(self, "interregnum", interregnum)
+        object.__setattr__(self, "pause_s", pause_s)
+        object.__setattr__(self, "start_s", start_s)
+        object.__setattr__(self, "end_s", end_s)
+
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
 
@@ -70,6 +98,26 @@ class Symbol:
     rule: str
     cues: tuple[int, ...] = ()
 
+    def __init__(
+        self,
+        direction: str,
+        confidence: float,
+        start: int,
+        end: int,
+        text: str,
+        rule: str,
+        cues: tuple[int, ...] = (),
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "direction", direction)
+        object.__setattr__(self, "confidence", confidence)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "text", text)
+        object.__setattr__(self, "rule", rule)
+        object.__setattr__(self, "cues", cues)
+
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
 
@@ -93,6 +141,18 @@ class Landmark:
     start: int
     end: int
 
+    def __init__(
+        self,
+        text: str,
+        start: int,
+        end: int,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "text", text)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
 
@@ -114,6 +174,26 @@ class Guidance:
     fluent_text: str = ""
     tau_h: float | None = field(default=None)
     audio: AudioInfo | None = None
+
+    def __init__(
+        self,
+        text: str,
+        symbols: tuple[Symbol, ...] = (),
+        cues: tuple[Cue, ...] = (),
+        landmarks: tuple[Landmark, ...] = (),
+        fluent_text: str = "",
+        tau_h: float | None = None,
+        audio: AudioInfo | None = None,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "text", text)
+        object.__setattr__(self, "symbols", symbols)
+        object.__setattr__(self, "cues", cues)
+        object.__setattr__(self, "landmarks", landmarks)
+        object.__setattr__(self, "fluent_text", fluent_text)
+        object.__setattr__(self, "tau_h", tau_h)
+        object.__setattr__(self, "audio", audio)
 
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)

@@ -10,7 +10,6 @@ from __future__ import annotations
 import re
 from collections import defaultdict
 from collections.abc import Callable, Sequence
-from typing import NamedTuple
 
 from .categories import WORD_SETS
 from .rules import CATEGORIES, Rule, RuleSet
@@ -51,12 +50,19 @@ def _sentence_chars() -> frozenset[str]:
 _SENTENCE_CHARS: frozenset[str] | None = None
 
 
-class Match(NamedTuple):
-    """A rule matched on ``words[start:end]``."""
+class Match:
+    """A rule matched on ``words[start:end]``. A plain class, not a NamedTuple: the scanner makes one per
+    phrase looked up, and compiled, a class is several times cheaper to make than a tuple subclass."""
 
-    rule: Rule
-    start: int
-    end: int
+    __slots__ = ("rule", "start", "end")
+
+    def __init__(self, rule: Rule, start: int, end: int) -> None:
+        self.rule = rule
+        self.start = start
+        self.end = end
+
+    def __repr__(self) -> str:
+        return f"Match({self.rule.id!r}, {self.start}, {self.end})"
 
     @property
     def category(self) -> str:

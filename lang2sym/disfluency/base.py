@@ -20,6 +20,22 @@ class RawCue:
     rule: str
     pause_s: float | None = None
 
+    def __init__(
+        self,
+        category: str,
+        start: int,
+        end: int,
+        rule: str,
+        pause_s: float | None = None,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "category", category)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "rule", rule)
+        object.__setattr__(self, "pause_s", pause_s)
+
     @property
     def kind(self) -> str:
         """The old name of :attr:`category`."""
@@ -35,6 +51,22 @@ class RawRepair:
     repair: tuple[int, int]
     interregnum: tuple[int, int] | None
     rule: str
+
+    def __init__(
+        self,
+        type: str,
+        reparandum: tuple[int, int],
+        repair: tuple[int, int],
+        interregnum: tuple[int, int] | None,
+        rule: str,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "type", type)
+        object.__setattr__(self, "reparandum", reparandum)
+        object.__setattr__(self, "repair", repair)
+        object.__setattr__(self, "interregnum", interregnum)
+        object.__setattr__(self, "rule", rule)
 
 
 def covered(cues) -> set[int]:

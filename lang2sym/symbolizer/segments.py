@@ -25,6 +25,28 @@ class Segment:
     tail: int = -1  # last token of the phrase with a distance after it ("go straight about 50 m")
     times: int = 1  # how often the phrase's own symbols are repeated ("twice"): symbols = own * times
 
+    def __init__(
+        self,
+        kind: str,
+        first: int,
+        last: int,
+        symbols: list[str] | None = None,
+        rule: str = "",
+        value: int = 0,
+        tail: int = -1,
+        times: int = 1,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        self.kind = kind
+        self.first = first
+        self.last = last
+        self.symbols = [] if symbols is None else symbols
+        self.rule = rule
+        self.value = value
+        self.tail = tail
+        self.times = times
+
 
 #: The old name of :class:`Segment` (unrelated to the realizer's units).
 Unit = Segment
@@ -39,6 +61,22 @@ class Phrase:
     last: int
     rule: str
     tail: int = -1
+
+    def __init__(
+        self,
+        symbols: tuple[str, ...],
+        first: int,
+        last: int,
+        rule: str,
+        tail: int = -1,
+    ) -> None:
+        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
+        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        object.__setattr__(self, "symbols", symbols)
+        object.__setattr__(self, "first", first)
+        object.__setattr__(self, "last", last)
+        object.__setattr__(self, "rule", rule)
+        object.__setattr__(self, "tail", tail)
 
     @property
     def end(self) -> int:
