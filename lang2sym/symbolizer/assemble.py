@@ -11,7 +11,7 @@ The Guidance, its symbols and its cues are built once, at the end, from plain tu
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from itertools import accumulate
 
 from ..categories import SCOPE_DEFAULTS, Scope
@@ -19,7 +19,7 @@ from ..disfluency.base import RawCue, RawRepair
 from ..features import TokenFeatures, first_from, last_before
 from ..guidance import Cue, Guidance, Landmark, Symbol
 from ..lexicon import PUNCT, SPACE, Lexicon
-from ..trust import TrustConfig, symbol_confidence, tau_h
+from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
 
 
@@ -32,6 +32,15 @@ class Assembler:
         self.lexicon = lexicon
         self.words = _ClauseWords(lexicon)
         self._scopes: dict[str, Scope] = {}  # rule id -> its scope
+        self._affects = {category: config.affect(cue_type) for cue_type, category in CUE_CATEGORY.items()}
+
+    def confidence(self, cue_types: Iterable[str]) -> float:
+        """:func:`lang2sym.trust.symbol_confidence` with this config, computed here: trust.py is not compiled
+        (spaCy's config validation reads TrustConfig's class defaults), and a call into it cost 1.6 us."""
+        confidence = 1.0
+        for category in {CUE_CATEGORY[t] for t in cue_types}:
+            confidence *= self._affects[category]
+        return confidence
 
     def scope_of(self, cue: RawCue) -> Scope:
         """The scope the cue's rule declares (its category's default if the rule is not in the lexicon)."""
@@ -105,7 +114,7 @@ class Assembler:
             for direction in phrase.symbols:
                 on = per_symbol[n] if cue_objs else ()
                 if on:
-                    confidence = symbol_confidence((cue_objs[k].type for k in on), self.config)
+                    confidence = self.confidence([cue_objs[k].type for k in on])
                     symbol = Symbol(direction, confidence, start, end, phrase_text, phrase.rule, tuple(on))
                     symbols.append(symbol)
                 else:

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right, insort
 from collections.abc import Sequence
-from dataclasses import replace
 
 from .segments import STRAIGHT_KINDS, Segment
 
@@ -61,7 +60,7 @@ def negate(
                 turns = [s for s in out[m].symbols if s in ("L", "R")]
                 if turns:
                     insort(hints, (out[m].last, turns[-1]))
-                negated = out[m] = replace(out[m], kind="negated", symbols=[])
+                negated = out[m] = out[m].replaced(kind="negated", symbols=[])
                 q += 1
             resume = q
     return out
@@ -75,7 +74,7 @@ def inherit_bare_ordinals(segments: list[Segment], hints: list) -> list[Segment]
             before = bisect_left(hints, (s.first,))  # hints are sorted: those before token s.first
             if before:
                 direction = hints[before - 1][1]
-                s = replace(s, kind="ordinal_turn", symbols=["U"] * (s.value - 1) + [direction])
+                s = s.replaced(kind="ordinal_turn", symbols=["U"] * (s.value - 1) + [direction])
         out.append(s)
     return out
 
@@ -100,7 +99,7 @@ def merge(segments: list[Segment]) -> list[Segment]:
             # "walk all the way down this corridor, past the toilets, right to the end": one U*
             while out[-1].kind == "boundary":
                 out.pop()
-            out[-1] = replace(s, first=out[-1].first)
+            out[-1] = s.replaced(first=out[-1].first)
             last = len(out) - 1
             continue
         place = last if last >= 0 and out[last].kind == "location" else None
@@ -108,8 +107,7 @@ def merge(segments: list[Segment]) -> list[Segment]:
             # "at the end (of the hall), turn left" = U* L; "after the first intersection, turn left"
             # = U L: one action phrase, whose place comes first
             del out[place + 1 :]
-            out[place] = replace(
-                s,
+            out[place] = s.replaced(
                 kind="located_turn",
                 symbols=out[place].symbols + s.symbols,
                 rule=out[place].rule,
@@ -121,7 +119,7 @@ def merge(segments: list[Segment]) -> list[Segment]:
         if not _is_comma(s):
             last = len(out) - 1
     # "at the end" without a turn is where a place is ("the lab is at the end"), not an instruction
-    return [replace(s, symbols=[]) if s.kind == "location" and s.symbols == ["U*"] else s for s in out]
+    return [s.replaced(symbols=[]) if s.kind == "location" and s.symbols == ["U*"] else s for s in out]
 
 
 def _elaborates(out: list[Segment], j: int, s: Segment) -> bool:
@@ -142,17 +140,17 @@ def _merge_pair(a: Segment, b: Segment) -> Segment | None:
             keep = a if a.kind == "count" else b
         else:
             keep = a
-        return replace(keep, first=first, last=last)
+        return keep.replaced(first=first, last=last)
     if a.kind == "straight" and b.kind == "location" and b.symbols != ["U*"]:
-        return replace(b, first=first, last=last)  # "go straight to the second intersection"
+        return b.replaced(first=first, last=last)  # "go straight to the second intersection"
     if a.kind in ("turn", "ordinal_turn") and b.kind == "location":
         # "turn left at the end" / "turn left at the second intersection": the place comes first
-        return replace(
-            a, kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, first=first, last=last
+        return a.replaced(
+            kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, first=first, last=last
         )
     if a.kind == "location" and b.kind == "turn":
-        return replace(
-            b, kind="located_turn", symbols=a.symbols + b.symbols, rule=a.rule, first=first, last=last
+        return b.replaced(
+            kind="located_turn", symbols=a.symbols + b.symbols, rule=a.rule, first=first, last=last
         )
     return None
 

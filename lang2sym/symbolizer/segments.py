@@ -47,6 +47,28 @@ class Segment:
         self.tail = tail
         self.times = times
 
+    def replaced(
+        self,
+        *,
+        kind: str | None = None,
+        first: int | None = None,
+        last: int | None = None,
+        symbols: list[str] | None = None,
+        rule: str | None = None,
+    ) -> Segment:
+        """A copy with the fields given changed, as ``dataclasses.replace`` makes (which, compiled, runs
+        as interpreted Python)."""
+        return Segment(
+            self.kind if kind is None else kind,
+            self.first if first is None else first,
+            self.last if last is None else last,
+            self.symbols if symbols is None else symbols,
+            self.rule if rule is None else rule,
+            self.value,
+            self.tail,
+            self.times,
+        )
+
 
 #: The old name of :class:`Segment` (unrelated to the realizer's units).
 Unit = Segment

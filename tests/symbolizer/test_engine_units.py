@@ -3,6 +3,7 @@ passes, each repair shape and the assembler, each called directly (not only thro
 whole of it from two threads at once."""
 
 from concurrent.futures import ThreadPoolExecutor
+from itertools import combinations_with_replacement
 
 import pytest
 import spacy
@@ -23,6 +24,7 @@ from lang2sym.symbolizer.classes import GrammarWords
 from lang2sym.symbolizer.parser import DirectionParser
 from lang2sym.symbolizer.scan import RuleDispatch, SentenceScanner
 from lang2sym.symbolizer.segments import Phrase, Segment
+from lang2sym.trust import CUE_TYPES, TrustConfig, symbol_confidence
 
 
 @pytest.fixture(scope="module")
@@ -205,6 +207,17 @@ def test_the_assembler_applies_each_cue_by_its_scope(nlp, feats, lexicon):
     )
     assert [c.type for c in g.cues] == ["hesitation", "uncertainty"] and cue_tokens == [(0, 1), (4, 5)]
     assert g.confidences == [0.5, 0.5] and [c.symbols for c in g.cues] == [(0,), (1,)]
+
+
+@pytest.mark.parametrize("config", [TrustConfig(), TrustConfig(a_hes=0.3, a_rep=0.7, a_unc=0.9)])
+def test_the_assemblers_confidence_is_the_trust_modules_product(lexicon, config):
+    """The Assembler computes symbol_confidence itself (trust.py is not compiled): the same number for every
+    mix of cue types, repair and repetition counted once."""
+    assembler = Assembler(config, lexicon)
+    for n in range(len(CUE_TYPES) + 1):
+        for mix in combinations_with_replacement(CUE_TYPES, n):
+            assert assembler.confidence(list(mix)) == symbol_confidence(mix, config), mix
+    assert assembler.confidence(["repair", "repetition"]) == config.a_rep
 
 
 # -- reentrant ----------------------------------------------------------------------------------------------
