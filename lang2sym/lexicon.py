@@ -69,6 +69,16 @@ class Match:
         return self.rule.category
 
 
+def _continues(words: list[str], i: int, phrase: list[str], size: int) -> bool:
+    """Whether ``words[i:i + size] == phrase`` (``size`` = len(phrase)), without making the slice."""
+    if i + size > len(words):
+        return False
+    for k in range(1, size):
+        if words[i + k] != phrase[k]:
+            return False
+    return True
+
+
 class Lexicon:
     """Fast lookup of the rules of a :class:`RuleSet`, with phrases split by the pipeline's tokenizer."""
 
@@ -164,28 +174,34 @@ class Lexicon:
     def match(self, words: list[str], i: int, categories: Sequence[str] | str) -> Match | None:
         """The longest rule of ``categories`` whose phrase starts at ``words[i]`` (the first category wins a
         tie); else the first one-token regex rule of ``categories`` that matches ``words[i]`` (a list)."""
-        if type(categories) is str:
-            categories = (categories,)
-        if i >= len(words):
+        # Written for the compiler: typed locals and no slices (the scanner calls this ~15 times a text).
+        cats: tuple[str, ...] = (categories,) if isinstance(categories, str) else tuple(categories)
+        n = len(words)
+        if i >= n:
             return None
         best: Rule | None = None
         best_size = 0
         by_category = self._phrases.get(words[i])
         if by_category:
-            for category in categories:
-                for phrase, rule, size in by_category.get(category, ()):
+            for category in cats:
+                entries = by_category.get(category)
+                if entries is None:
+                    continue
+                for phrase, rule, size in entries:
                     if size <= best_size:
                         break  # longest first: nothing longer in this category
                     # the first word is the key, so a one-word phrase has matched already
-                    if size == 1 or words[i : i + size] == phrase:
+                    if size == 1 or _continues(words, i, phrase, size):
                         best, best_size = rule, size
                         break
         if best is not None:
             return Match(best, i, i + best_size)
-        if self._regex_categories.isdisjoint(categories):
-            return None
-        regex_rule = self._regex_rule(words[i], categories)
-        return Match(regex_rule, i, i + 1) if regex_rule is not None else None
+        regex_categories = self._regex_categories
+        for category in cats:
+            if category in regex_categories:
+                regex_rule = self._regex_rule(words[i], cats)
+                return Match(regex_rule, i, i + 1) if regex_rule is not None else None
+        return None
 
     def _regex_rule(self, word: str, categories: Sequence[str]) -> Rule | None:
         """The first one-token regex rule of ``categories`` matching ``word`` (memoised: words repeat)."""

@@ -15,6 +15,7 @@ from .assemble import Assembler
 from .parser import DirectionParser
 
 _COMMA_RUN = re.compile(",{2,}")
+_SPACED_PUNCT = tuple((" " + punct, punct) for punct in (",", ".", "?", "!", ";", ":"))
 # Cue categories that the parser reads through, as if they were not there ("go, I think, left").
 _TRANSPARENT = ("uncertainty", "booster")
 _DIRECTION = BIT["direction"]
@@ -141,8 +142,11 @@ def fluent_text(f: TokenFeatures, removed: set[int]) -> str:
         text = " ".join("".join(parts).split())
     else:
         text = " ".join(f.text.split())
-    for punct in (",", ".", "?", "!", ";", ":"):
-        text = text.replace(" " + punct, punct)
-    text = _COMMA_RUN.sub(",", text)
-    text = text.replace(",.", ".").replace(",?", "?").replace(",!", "!")
+    for spaced, punct in _SPACED_PUNCT:
+        if spaced in text:
+            text = text.replace(spaced, punct)
+    if "," in text:
+        if ",," in text:
+            text = _COMMA_RUN.sub(",", text)
+        text = text.replace(",.", ".").replace(",?", "?").replace(",!", "!")
     return text.strip(" ,;")

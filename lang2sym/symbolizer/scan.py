@@ -78,7 +78,7 @@ class SentenceScanner:
             seg = None
             after_verb = verb_at is not None and verb_at >= p - 4
             for rule in dispatch(w[p], m[p], h[p]):
-                found = rule(self, p, after_verb)
+                found = apply_rule(rule, self, p, after_verb)
                 if found is not None:
                     seg, end = found
                     break
@@ -197,25 +197,56 @@ RULES: tuple[tuple[Rule, int, str | None], ...] = (
 )
 
 
+def apply_rule(n: int, sc: SentenceScanner, p: int, after_verb: bool) -> tuple[Segment, int] | None:
+    """``RULES[n][0](sc, p, after_verb)``, called by name: compiled, that is a direct C call, where a call
+    through the tuple goes through Python's calling convention and costs more than most rules take."""
+    if n == 0:
+        return actions.boundary(sc, p, after_verb)
+    if n == 1:
+        return actions.turn_around(sc, p, after_verb)
+    if n == 2:
+        return places.end_phrase(sc, p, after_verb)
+    if n == 3:
+        return places.place(sc, p, after_verb)
+    if n == 4:
+        return places.count_phrase(sc, p, after_verb)
+    if n == 5:
+        return places.distance_phrase(sc, p, after_verb)
+    if n == 6:
+        return places.side_location(sc, p, after_verb)
+    if n == 7:
+        return actions.ordinal_turn(sc, p, after_verb)
+    if n == 8:
+        return actions.turn(sc, p, after_verb)
+    if n == 9:
+        return actions.straight(sc, p, after_verb)
+    if n == 10:
+        return actions.modifier(sc, p, after_verb)
+    return RULES[n][0](sc, p, after_verb)
+
+
 class RuleDispatch:
-    """The rules that can start on a word: those whose trigger categories its phrases may start with, or
-    whose one-word category of first words (in :class:`GrammarWords`) holds it (all of them for punctuation
-    and numbers). Skipping the others saves most lookups and changes no result. Memoised per word (shared
-    by all Docs: the answer depends on the word only)."""
+    """The rules that can start on a word, as indices into :data:`RULES` in priority order: those whose
+    trigger categories its phrases may start with, or whose one-word category of first words (in
+    :class:`GrammarWords`) holds it (all of them for punctuation and numbers). Skipping the others saves
+    most lookups and changes no result. Memoised per word (shared by all Docs: the answer depends on the
+    word only)."""
 
     def __init__(self, g: GrammarWords) -> None:
         self._rules = [
-            (rule, triggers, getattr(g, first) if first else frozenset()) for rule, triggers, first in RULES
+            (triggers, getattr(g, first) if first else frozenset()) for _, triggers, first in RULES
         ]
-        self._memo: dict[tuple[str, bool], tuple[Rule, ...]] = {}
+        self._memo: dict[tuple[str, bool], tuple[int, ...]] = {}
 
-    def __call__(self, word: str, mask: int, heads: int) -> tuple[Rule, ...]:
+    def __call__(self, word: str, mask: int, heads: int) -> tuple[int, ...]:
         key = (word, bool(mask & PUNCT))
         found = self._memo.get(key)
         if found is None:
             every = bool(mask & (PUNCT | DIGIT_START))
             found = tuple(
-                rule for rule, triggers, first in self._rules if every or word in first or triggers & heads
+                n
+                for n, (triggers, first) in enumerate(self._rules)
+                if every or word in first or triggers & heads
             )
             if len(self._memo) < 100_000:
                 self._memo[key] = found

@@ -22,7 +22,7 @@ from lang2sym.symbolizer import passes
 from lang2sym.symbolizer.assemble import Assembler
 from lang2sym.symbolizer.classes import GrammarWords
 from lang2sym.symbolizer.parser import DirectionParser
-from lang2sym.symbolizer.scan import RuleDispatch, SentenceScanner
+from lang2sym.symbolizer.scan import RULES, RuleDispatch, SentenceScanner, apply_rule
 from lang2sym.symbolizer.segments import Phrase, Segment
 from lang2sym.trust import CUE_TYPES, TrustConfig, symbol_confidence
 
@@ -107,6 +107,27 @@ def scan(feats, lexicon, text):
 )
 def test_the_scanner_cuts_a_sentence_into_segments(feats, lexicon, text, segments):
     assert scan(feats, lexicon, text)[0] == segments
+
+
+def test_each_rule_index_runs_its_rule(feats, lexicon):
+    """apply_rule(n) calls RULES[n]'s function (it calls them by name, for speed): on every word of the
+    dataset's first 300 texts, each index gives what its rule gives, and each rule finds something."""
+    from lang2sym import datasets
+
+    words = GrammarWords(lexicon)
+    found_by = [0] * len(RULES)
+    for entry in list(datasets.iter_entries())[:300]:
+        f = feats(entry["text"])
+        scanner = SentenceScanner(
+            lexicon, words, list(range(len(f))), f.norms, f.masks, f.heads, RuleDispatch(words)
+        )
+        for p in range(len(f)):
+            for n, (rule, _, _) in enumerate(RULES):
+                for after_verb in (False, True):
+                    expected = rule(scanner, p, after_verb)
+                    assert apply_rule(n, scanner, p, after_verb) == expected, (entry["text"], p, n)
+                    found_by[n] += expected is not None
+    assert all(found_by), found_by
 
 
 def test_the_scanner_reports_landmarks_and_skips_side_locations(feats, lexicon):
