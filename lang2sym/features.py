@@ -44,7 +44,8 @@ class TokenFeatures:
 
     def __init__(self, doc: Doc, lexicon: Lexicon):
         n = len(doc)
-        orths, spaces, starts, opens = doc.to_array(_ATTRS).T.tolist() if n else ([], [], [], [])
+        columns: list[list[int]] = doc.to_array(_ATTRS).T.tolist() if n else [[], [], [], []]
+        orths, spaces, starts, opens = columns
         # One pass over the tokens, each looked up once: compiled, this loop is most of the features' cost.
         known = lexicon.known_tokens
         texts: list[str] = []
@@ -124,15 +125,16 @@ class TokenFeatures:
         return self.text[start:end]
 
 
-def features(doc: Doc, lexicon: Lexicon) -> TokenFeatures:
-    """The Doc's :class:`TokenFeatures`, built on first use (again if the Doc got sentences or other tokens
-    since, or if another lexicon asks)."""
+def features(doc: Doc, lexicon: Lexicon, sentences: bool = True) -> TokenFeatures:
+    """The Doc's :class:`TokenFeatures`, built on first use (again if the Doc got other tokens since, or if
+    another lexicon asks, or, unless the caller reads no sentences (``sentences=False``), if the Doc got
+    sentences since: that check costs a microsecond)."""
     cached = extensions.get(doc, extensions.FEATURES)
     if (
         cached is not None
         and cached.lexicon is lexicon
         and len(cached) == len(doc)
-        and not (cached.own_sentences and doc.has_annotation("SENT_START"))
+        and not (sentences and cached.own_sentences and doc.has_annotation("SENT_START"))
     ):
         return cached
     built = TokenFeatures(doc, lexicon)

@@ -24,7 +24,7 @@ class UncertaintyDetector:
         self.lexicon = lexicon
 
     def __call__(self, doc: Doc) -> Doc:
-        f = features(doc, self.lexicon)
+        f = features(doc, self.lexicon, sentences=False)  # hedges are found within or across sentences
         cues: list[RawCue] = []
         if f.present & _TRIGGERS:
             skip = covered(extensions.get(doc, extensions.MARKUP))

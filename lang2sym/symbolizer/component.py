@@ -129,6 +129,14 @@ def _parenthetical_markers(cues: list[RawCue], f: TokenFeatures) -> set[int]:
     return out
 
 
+def squeeze(text: str) -> str:
+    """``" ".join(text.split())``: whitespace runs as one space, none at the ends. Most texts have no
+    other whitespace than single spaces inside (a printable str has no whitespace but " "), and stay."""
+    if text.isprintable() and "  " not in text and text[:1] != " " and text[-1:] != " ":
+        return text
+    return " ".join(text.split())
+
+
 def fluent_text(f: TokenFeatures, removed: set[int]) -> str:
     """The text without the removed tokens, with tidy spaces and no dangling commas."""
     if removed:
@@ -139,9 +147,9 @@ def fluent_text(f: TokenFeatures, removed: set[int]) -> str:
                     parts.append(" ")
                 continue
             parts.append(text + " " if f.spaces[i] else text)
-        text = " ".join("".join(parts).split())
+        text = squeeze("".join(parts))
     else:
-        text = " ".join(f.text.split())
+        text = squeeze(f.text)
     for spaced, punct in _SPACED_PUNCT:
         if spaced in text:
             text = text.replace(spaced, punct)

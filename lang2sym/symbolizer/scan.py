@@ -236,11 +236,14 @@ class RuleDispatch:
         self._rules = [
             (triggers, getattr(g, first) if first else frozenset()) for _, triggers, first in RULES
         ]
-        self._memo: dict[tuple[str, bool], tuple[int, ...]] = {}
+        # word -> its rules, one memo for punctuation tokens and one for the others (keyed by the word
+        # alone: a string's hash is cached, a tuple's is not)
+        self._memo: dict[str, tuple[int, ...]] = {}
+        self._memo_punct: dict[str, tuple[int, ...]] = {}
 
     def __call__(self, word: str, mask: int, heads: int) -> tuple[int, ...]:
-        key = (word, bool(mask & PUNCT))
-        found = self._memo.get(key)
+        memo = self._memo_punct if mask & PUNCT else self._memo
+        found = memo.get(word)
         if found is None:
             every = bool(mask & (PUNCT | DIGIT_START))
             found = tuple(
@@ -248,6 +251,6 @@ class RuleDispatch:
                 for n, (triggers, first) in enumerate(self._rules)
                 if every or word in first or triggers & heads
             )
-            if len(self._memo) < 100_000:
-                self._memo[key] = found
+            if len(memo) < 100_000:
+                memo[word] = found
         return found

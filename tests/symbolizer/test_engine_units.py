@@ -21,6 +21,7 @@ from lang2sym.lexicon import BIT, PUNCT, WH
 from lang2sym.symbolizer import passes
 from lang2sym.symbolizer.assemble import Assembler
 from lang2sym.symbolizer.classes import GrammarWords
+from lang2sym.symbolizer.component import squeeze
 from lang2sym.symbolizer.parser import DirectionParser
 from lang2sym.symbolizer.scan import RULES, RuleDispatch, SentenceScanner, apply_rule
 from lang2sym.symbolizer.segments import Phrase, Segment
@@ -239,6 +240,33 @@ def test_the_assemblers_confidence_is_the_trust_modules_product(lexicon, config)
         for mix in combinations_with_replacement(CUE_TYPES, n):
             assert assembler.confidence(list(mix)) == symbol_confidence(mix, config), mix
     assert assembler.confidence(["repair", "repetition"]) == config.a_rep
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go left",
+        " go left",
+        "go left ",
+        "go  left",
+        "go\tleft",
+        "go\nleft",
+        "go\u00a0left",
+        "go\u2028left",
+        "",
+    ],
+)
+def test_squeeze_is_split_and_join(text):
+    """The fluent text's whitespace squeeze returns most texts as they are, and must equal the plain
+    ``" ".join(text.split())`` on any text, with every kind of whitespace."""
+    assert squeeze(text) == " ".join(text.split())
+
+
+def test_squeeze_knows_every_whitespace_character():
+    spaces = [chr(c) for c in range(0x110000) if chr(c).isspace()]
+    for space in spaces:
+        text = f"go{space}left"
+        assert squeeze(text) == " ".join(text.split()), hex(ord(space))
 
 
 # -- reentrant ----------------------------------------------------------------------------------------------
