@@ -8,11 +8,12 @@ grammar. A category marked "one-word" is read as a set of single words (a phrase
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Final
 
 from .frozen import reduce_frozen
 
 #: Categories read by the disfluency detectors.
-CUE_CATEGORIES = {
+CUE_CATEGORIES: Final = {
     "filler": "a filled pause (uh, um): hesitation",
     "editing_term": "a word that announces a repair (I mean, sorry, no)",
     "uncertainty": "a hedge (probably, I think)",
@@ -35,7 +36,7 @@ CUE_CATEGORIES = {
     " alike",
 }
 #: Categories read by the direction parser and the assembler.
-LEXICON_CATEGORIES = {
+LEXICON_CATEGORIES: Final = {
     "direction": "left/right; value L or R",
     "straight": "straight, forward, ahead",
     "motion_verb": "go, walk, head...",
@@ -114,20 +115,20 @@ LEXICON_CATEGORIES = {
     "('left, I think, then')",
     "sentence_end": "one-word: punctuation that ends a hedge's sentence for post-positioning (. ! ? ;)",
 }
-CATEGORIES = {**CUE_CATEGORIES, **LEXICON_CATEGORIES}
+CATEGORIES: Final = {**CUE_CATEGORIES, **LEXICON_CATEGORIES}
 #: The one-word categories: the code asks "is this word one of them?" of a set, not of a word's mask.
-WORD_SETS = frozenset(name for name, holds in CATEGORIES.items() if holds.startswith("one-word:"))
-REQUIRES = {
+WORD_SETS: Final = frozenset(name for name, holds in CATEGORIES.items() if holds.startswith("one-word:"))
+REQUIRES: Final = {
     "phrase_before": "only after an action phrase (actually)",
     "word_before": "not at the start of a clause",
 }
-NEXT_TO_TERM = {
+NEXT_TO_TERM: Final = {
     "before": "an editing term only right before another term, a filler or a new question (or uh)",
     "after": "an editing term only right after another term (no, tell me who)",
 }
 
 #: Scope directions (as medspaCy's ConText has them).
-DIRECTIONS = {
+DIRECTIONS: Final = {
     "forward": "the cue changes the action phrases after it (from the one it interrupts)",
     "backward": "the cue looks back: a hedge at the phrase right before it; an editing term or a cut-off for "
     "the reparandum's start",
@@ -153,7 +154,7 @@ class Scope:
 
 
 #: The scope a rule of each cue category has when it declares none, and the directions it may declare.
-SCOPE_DEFAULTS: dict[str, tuple[Scope, tuple[str, ...]]] = {
+SCOPE_DEFAULTS: Final[dict[str, tuple[Scope, tuple[str, ...]]]] = {
     "filler": (Scope("forward", 1), ("forward",)),
     "pause_mark": (Scope("forward", 1), ("forward",)),
     "uncertainty": (

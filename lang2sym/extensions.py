@@ -25,22 +25,22 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import SimpleNamespace
-from typing import Any
+from typing import Any, Final
 
 from spacy.tokens import Doc
 from spacy.tokens.underscore import Underscore
 
 from .frozen import reduce_frozen
 
-FEATURES = "l2s_features"
-MARKUP = "l2s_markup"
-HESITATIONS = "l2s_hesitations"
-REPAIRS = "l2s_repairs"
-SCOPE_CUES = "l2s_scope_cues"
-GUIDANCE = "l2s_guidance"
+FEATURES: Final = "l2s_features"
+MARKUP: Final = "l2s_markup"
+HESITATIONS: Final = "l2s_hesitations"
+REPAIRS: Final = "l2s_repairs"
+SCOPE_CUES: Final = "l2s_scope_cues"
+GUIDANCE: Final = "l2s_guidance"
 #: ``doc.spans`` keys
-CUE_SPANS = "lang2sym_cues"
-PHRASE_SPANS = "lang2sym_phrases"
+CUE_SPANS: Final = "lang2sym_cues"
+PHRASE_SPANS: Final = "lang2sym_phrases"
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class DocField:
         return reduce_frozen(self)
 
 
-FIELDS = {
+FIELDS: Final = {
     f.name: f
     for f in (
         DocField(
@@ -76,7 +76,7 @@ FIELDS = {
     )
 }
 #: Old names that still work: ``doc._.l2s_hedges`` is ``doc._.l2s_scope_cues`` (it never held hedges only).
-ALIASES = {"l2s_hedges": SCOPE_CUES}
+ALIASES: Final = {"l2s_hedges": SCOPE_CUES}
 
 
 def _slot(name: str) -> tuple:
@@ -92,7 +92,7 @@ def _fast_access() -> bool:
         return False
 
 
-_FAST = _fast_access()
+_FAST: Final = _fast_access()
 
 
 def get(doc: Doc, name: str) -> Any:

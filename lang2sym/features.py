@@ -14,6 +14,7 @@ the same result in any pipeline, with or without a sentencizer before them.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Final
 
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 from spacy.tokens import Doc
@@ -21,7 +22,7 @@ from spacy.tokens import Doc
 from . import extensions
 from .lexicon import PUNCT, SENT_CHAR, Lexicon
 
-_ATTRS = [ORTH, SPACY, IDX, SENT_START]
+_ATTRS: Final = [ORTH, SPACY, IDX, SENT_START]
 
 
 class TokenFeatures:

@@ -10,22 +10,32 @@ from __future__ import annotations
 import re
 from collections import defaultdict
 from collections.abc import Callable, Sequence
+from typing import Final
 
 from .categories import WORD_SETS
 from .rules import CATEGORIES, Rule, RuleSet
 
-_APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u02bc": "'", "`": "'"})
+_APOSTROPHES: Final = str.maketrans({"\u2019": "'", "\u2018": "'", "\u02bc": "'", "`": "'"})
 
 #: One bit per rule category (``BIT["direction"]``) but the one-word ones, which are read as sets
 #: (:meth:`Lexicon.words`)...
-BIT: dict[str, int] = {name: 1 << k for k, name in enumerate(c for c in CATEGORIES if c not in WORD_SETS)}
-_FLAG = len(BIT)
+BIT: Final[dict[str, int]] = {
+    name: 1 << k for k, name in enumerate(c for c in CATEGORIES if c not in WORD_SETS)
+}
+_FLAG: Final = len(BIT)
 #: ...then the token flags: spaCy's is_punct, is_space, is_alpha; a character that ends a sentence for spaCy's
 #: default sentencizer; a capital first letter; a number in digits ("12", "2.5"); a first character that is a
 #: digit ("2nd"); a wh-word (its word_class is "wh").
-PUNCT, SPACE, ALPHA, SENT_CHAR, CAPITAL, NUMERIC, DIGIT_START, WH = (1 << (_FLAG + k) for k in range(8))
+PUNCT: Final = 1 << (_FLAG + 0)
+SPACE: Final = 1 << (_FLAG + 1)
+ALPHA: Final = 1 << (_FLAG + 2)
+SENT_CHAR: Final = 1 << (_FLAG + 3)
+CAPITAL: Final = 1 << (_FLAG + 4)
+NUMERIC: Final = 1 << (_FLAG + 5)
+DIGIT_START: Final = 1 << (_FLAG + 6)
+WH: Final = 1 << (_FLAG + 7)
 #: Memoised words per lexicon: enough for any vocabulary, bounded against endless junk words.
-MAX_MEMO = 200_000
+MAX_MEMO: Final = 200_000
 
 
 def bits(*categories: str) -> int:

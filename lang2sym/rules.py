@@ -20,7 +20,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 from .categories import (  # noqa: F401  (re-exported: the categories' home is lang2sym.categories)
     CATEGORIES,
@@ -35,7 +35,7 @@ from .categories import (  # noqa: F401  (re-exported: the categories' home is l
 from .frozen import reduce_frozen
 from .jsonl import file_lines, json_error
 
-_SCHEMA: dict[str, tuple[type | tuple[type, ...], bool]] = {
+_SCHEMA: Final[dict[str, tuple[type | tuple[type, ...], bool]]] = {
     "id": (str, True),
     "category": (str, True),
     "words": (list, False),
@@ -50,7 +50,7 @@ _SCHEMA: dict[str, tuple[type | tuple[type, ...], bool]] = {
     "terminated_by": (list, False),
     "comment": (str, False),
 }
-_ID = re.compile(r"^[a-z][a-z0-9_]*(\.[a-z0-9_*]+)*$")
+_ID: Final = re.compile(r"^[a-z][a-z0-9_]*(\.[a-z0-9_*]+)*$")
 
 
 class RuleError(ValueError):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Final
+
 from spacy.tokens import Doc
 
 from .. import extensions
@@ -10,7 +12,7 @@ from ..lexicon import ALPHA, BIT, PUNCT, SPACE, Lexicon
 from ..trust import TrustConfig
 from .base import RawCue
 
-FILLER = BIT["filler"]
+FILLER: Final = BIT["filler"]
 
 
 class HesitationDetector:

@@ -7,6 +7,8 @@ that order, each on the words the ones before left free; :mod:`.repair_context` 
 
 from __future__ import annotations
 
+from typing import Final
+
 from spacy.tokens import Doc
 
 from .. import extensions
@@ -19,7 +21,8 @@ from .repair_repetition import repeats_into_reparanda, repetitions
 from .repair_rough_copy import rough_copies
 from .repair_terms import editing_term_repairs
 
-EDITING_TERM, CUTOFF = BIT["editing_term"], BIT["cutoff"]
+EDITING_TERM: Final = BIT["editing_term"]
+CUTOFF: Final = BIT["cutoff"]
 
 
 class RepairDetector:

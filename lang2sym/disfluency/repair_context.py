@@ -8,14 +8,15 @@ threads may run it at once). The arrays that only some texts need are built on f
 from __future__ import annotations
 
 from bisect import bisect_left
+from typing import Final
 
 from ..categories import SCOPE_DEFAULTS, Scope
 from ..features import TokenFeatures, first_from, last_before
 from ..lexicon import BIT, CAPITAL, PUNCT, SPACE, Lexicon, bits
 
 #: The scope of an editing term whose rule declares none, and of a filler alone as interregnum.
-TERM_SCOPE = SCOPE_DEFAULTS["editing_term"][0]
-FUNCTION_WORD = BIT["function_word"]
+TERM_SCOPE: Final = SCOPE_DEFAULTS["editing_term"][0]
+FUNCTION_WORD: Final = BIT["function_word"]
 
 
 class RepairWords:

@@ -3,11 +3,13 @@ restart that repeats what came before the fragment drops that too ("go str-- go 
 
 from __future__ import annotations
 
+from typing import Final
+
 from ..lexicon import BIT
 from .base import RawRepair
 from .repair_context import RepairContext
 
-CUTOFF = BIT["cutoff"]
+CUTOFF: Final = BIT["cutoff"]
 
 
 def cutoffs(ctx: RepairContext, word_ids: list[int], used: set[int]) -> list[RawRepair]:

@@ -3,11 +3,13 @@
 
 from __future__ import annotations
 
+from typing import Final
+
 from ..lexicon import PUNCT, SPACE
 from .base import RawRepair
 from .repair_context import RepairContext
 
-REPEAT_MAX = 6  # longest repeated stretch, in words ("I like the feel of it, I like the feel of it")
+REPEAT_MAX: Final = 6  # longest repeated stretch, in words ("I like the feel of it, I like the feel of it")
 
 
 def repetitions(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:

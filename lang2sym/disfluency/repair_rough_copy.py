@@ -4,17 +4,19 @@ wh-word ("Which is What is"). The first attempt is the reparandum."""
 
 from __future__ import annotations
 
+from typing import Final
+
 from ..lexicon import WH
 from .base import RawRepair
 from .repair_context import RepairContext
 
-ROUGH_MAX = (
+ROUGH_MAX: Final = (
     5  # longest reparandum of a rough copy, in words ("you're going round that | you're going round the")
 )
 # What a rough copy's reparandum may open with: a clause or noun phrase begun again ("we should we must", "the
 # first the second"); besides these classes, the words of the category rough_opener (if, there). Not
 # prepositions: "the door to the left of the painting of a man" chains, it does not restart.
-_ROUGH_OPENER_CLASSES = frozenset({"pronoun", "wh", "aux", "det"})
+_ROUGH_OPENER_CLASSES: Final = frozenset({"pronoun", "wh", "aux", "det"})
 
 
 def rough_copies(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:

@@ -16,6 +16,7 @@ listeners find it, by the repair's first word (spec section 2, "Repairs"):
 from __future__ import annotations
 
 from bisect import bisect_right
+from typing import Final
 
 from ..categories import Scope
 from ..features import last_before
@@ -23,15 +24,15 @@ from ..lexicon import BIT, CAPITAL, WH
 from .base import RawRepair
 from .repair_context import TERM_SCOPE, RepairContext
 
-EDITING_TERM = BIT["editing_term"]
-DISCOURSE_MARKER = BIT["discourse_marker"]
+EDITING_TERM: Final = BIT["editing_term"]
+DISCOURSE_MARKER: Final = BIT["discourse_marker"]
 # Word classes a filler alone can mark as replaced ("Germany er Bavaria"); a direction after a filler is the
 # next action ("go straight, um, left"), not a replacement.
-_SUBSTITUTABLE = frozenset({"name", "number"})
+_SUBSTITUTABLE: Final = frozenset({"name", "number"})
 # Word classes of route talk, where a repair replaces the nearest word of its class.
-_ROUTE_CLASSES = frozenset({"direction", "ordinal"})
+_ROUTE_CLASSES: Final = frozenset({"direction", "ordinal"})
 # Words whose presence before "actually" shows an action phrase was said.
-_ACTION_CATEGORIES = ("direction", "straight", "turn_around", "end", "ordinal")
+_ACTION_CATEGORIES: Final = ("direction", "straight", "turn_around", "end", "ordinal")
 
 
 def editing_term_repairs(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:

@@ -6,6 +6,8 @@ symbolizer decides it (spec section 2, "Uncertainty scope"), as each cue's rule 
 
 from __future__ import annotations
 
+from typing import Final
+
 from spacy.tokens import Doc
 
 from .. import extensions
@@ -13,8 +15,8 @@ from ..features import features
 from ..lexicon import Lexicon, bits
 from .base import RawCue, covered
 
-HEDGE_CATEGORIES = ("uncertainty", "booster", "scope_end", "discourse_marker")
-_TRIGGERS = bits(*HEDGE_CATEGORIES)
+HEDGE_CATEGORIES: Final = ("uncertainty", "booster", "scope_end", "discourse_marker")
+_TRIGGERS: Final = bits(*HEDGE_CATEGORIES)
 
 
 class UncertaintyDetector:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from typing import Final
 
 from spacy.tokens import Doc, Span
 
@@ -14,11 +15,12 @@ from ..trust import TrustConfig
 from .assemble import Assembler
 from .parser import DirectionParser
 
-_COMMA_RUN = re.compile(",{2,}")
-_SPACED_PUNCT = tuple((" " + punct, punct) for punct in (",", ".", "?", "!", ";", ":"))
+_COMMA_RUN: Final = re.compile(",{2,}")
+_SPACED_PUNCT: Final = tuple((" " + punct, punct) for punct in (",", ".", "?", "!", ";", ":"))
+_SPACE_BEFORE_PUNCT: Final = re.compile(" [,.?!;:]")
 # Cue categories that the parser reads through, as if they were not there ("go, I think, left").
-_TRANSPARENT = ("uncertainty", "booster")
-_DIRECTION = BIT["direction"]
+_TRANSPARENT: Final = ("uncertainty", "booster")
+_DIRECTION: Final = BIT["direction"]
 
 
 class GuidanceBuilder:
@@ -150,8 +152,8 @@ def fluent_text(f: TokenFeatures, removed: set[int]) -> str:
         text = squeeze("".join(parts))
     else:
         text = squeeze(f.text)
-    for spaced, punct in _SPACED_PUNCT:
-        if spaced in text:
+    if _SPACE_BEFORE_PUNCT.search(text):
+        for spaced, punct in _SPACED_PUNCT:
             text = text.replace(spaced, punct)
     if "," in text:
         if ",," in text:

@@ -11,6 +11,7 @@ None. A scanner is made per sentence (``w``: the words' normalised texts, ``m``/
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Final
 
 from ..lexicon import DIGIT_START, PUNCT, Lexicon, Match, bits
 from . import scan_actions as actions
@@ -35,8 +36,8 @@ from .classes import (
 )
 from .segments import Segment
 
-_VERB = TURN_VERB | MOTION_VERB
-_ENDS_NOUN_PHRASE = (
+_VERB: Final = TURN_VERB | MOTION_VERB
+_ENDS_NOUN_PHRASE: Final = (
     DIRECTION
     | PLACE_PREP
     | LANDMARK_PREP
@@ -77,7 +78,7 @@ class SentenceScanner:
         while p < len(w):
             seg = None
             after_verb = verb_at is not None and verb_at >= p - 4
-            for rule in dispatch(w[p], m[p], h[p]):
+            for rule in dispatch.rules(w[p], m[p], h[p]):
                 found = apply_rule(rule, self, p, after_verb)
                 if found is not None:
                     seg, end = found
@@ -182,7 +183,7 @@ class SentenceScanner:
 Rule = Callable[["SentenceScanner", int, bool], "tuple[Segment, int] | None"]
 #: (rule, categories its first word may have, the one-word category its first word may be in), in priority
 #: order.
-RULES: tuple[tuple[Rule, int, str | None], ...] = (
+RULES: Final[tuple[tuple[Rule, int, str | None], ...]] = (
     (actions.boundary, bits("boundary", "scope_end", "discourse_marker"), None),
     (actions.turn_around, bits("turn_around"), None),
     (places.end_phrase, bits("end"), None),
@@ -241,7 +242,8 @@ class RuleDispatch:
         self._memo: dict[str, tuple[int, ...]] = {}
         self._memo_punct: dict[str, tuple[int, ...]] = {}
 
-    def __call__(self, word: str, mask: int, heads: int) -> tuple[int, ...]:
+    def rules(self, word: str, mask: int, heads: int) -> tuple[int, ...]:
+        """The rules (indices into :data:`RULES`) that may start at a word with this mask and heads."""
         memo = self._memo_punct if mask & PUNCT else self._memo
         found = memo.get(word)
         if found is None:

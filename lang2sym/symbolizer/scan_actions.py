@@ -5,7 +5,7 @@ before, and returns ``(Segment, next position)`` or None."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Final
 
 from ..lexicon import PUNCT
 from .classes import (
@@ -42,10 +42,10 @@ from .segments import Segment
 if TYPE_CHECKING:
     from .scan import SentenceScanner
 
-_BOUNDARY_CATEGORIES = ("boundary", "scope_end", "discourse_marker")
-_BOUNDARY_BITS = BOUNDARY | SCOPE_END | DISCOURSE_MARKER
+_BOUNDARY_CATEGORIES: Final = ("boundary", "scope_end", "discourse_marker")
+_BOUNDARY_BITS: Final = BOUNDARY | SCOPE_END | DISCOURSE_MARKER
 
-_MODIFIERS = (("repeat", REPEAT), ("negation", NEGATION), ("before", BEFORE), ("after", AFTER))
+_MODIFIERS: Final = (("repeat", REPEAT), ("negation", NEGATION), ("before", BEFORE), ("after", AFTER))
 
 
 def boundary(sc: SentenceScanner, p: int, after_verb: bool) -> Found:

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Final
 
 #: Segment kinds of straight-on actions, which merge with each other ("go straight past two intersections").
-STRAIGHT_KINDS = ("straight", "end", "count")
+STRAIGHT_KINDS: Final = ("straight", "end", "count")
 #: Segment kinds that carry no action of their own, whatever symbols they hold.
-NOT_ACTIONS = ("boundary", "negation", "repeat", "before", "after")
+NOT_ACTIONS: Final = ("boundary", "negation", "repeat", "before", "after")
 
 
 @dataclass(slots=True)
@@ -108,5 +109,12 @@ class Phrase:
 
 @dataclass
 class ParseResult:
+    """What the parser gives the assembler: the action phrases in execution order and the landmark spans."""
+
     phrases: list[Phrase]
     landmarks: list[tuple[int, int]]
+
+    def __init__(self, phrases: list[Phrase], landmarks: list[tuple[int, int]]) -> None:
+        # Written out: compiled, a generated dataclass __init__ runs as interpreted Python (see Segment).
+        self.phrases = phrases
+        self.landmarks = landmarks

@@ -3,6 +3,7 @@ all, never older than its sources, and giving the pure-Python engine's answers."
 
 from __future__ import annotations
 
+import ast
 import importlib.machinery
 import json
 import os
@@ -168,3 +169,49 @@ def test_compiled_modules_do_not_use_cached_property():
         m for m in _engine.COMPILED if decorated.search(_engine.source(m).read_text(encoding="utf-8"))
     ]
     assert offenders == []
+
+
+def _module_trees():
+    for module in _engine.COMPILED:
+        yield module, ast.parse(_engine.source(module).read_text(encoding="utf-8"))
+
+
+#: Module globals that are set later, so cannot be Final: spaCy's sentence characters, read on first use.
+_SET_LATER = {"lexicon._SENTENCE_CHARS"}
+
+
+def test_compiled_module_constants_are_final():
+    """A module-level name that is not ``Final`` is a dictionary lookup in the module's globals at every use
+    in compiled code (with a type check and unboxing); ``Final`` makes it a C static. Annotating the
+    constants of the hot modules gave 10% (docs/performance.md), and this keeps new ones from slipping."""
+    plain = []
+    for module, tree in _module_trees():
+        for node in tree.body:
+            if isinstance(node, ast.Assign):
+                names = [t.id for t in node.targets if isinstance(t, ast.Name)]
+                names += [e.id for t in node.targets if isinstance(t, ast.Tuple) for e in t.elts]
+                plain += [f"{module}.{n}" for n in names if n.strip("_").replace("_", "").isupper()]
+            elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+                name, annotation = node.target.id, ast.unparse(node.annotation)
+                if name.strip("_").replace("_", "").isupper() and not annotation.startswith("Final"):
+                    plain.append(f"{module}.{name}")
+    assert [name for name in plain if name not in _SET_LATER] == []
+
+
+#: Dataclasses of compiled modules made only when rules load, where a generated __init__ costs nothing.
+_LOAD_TIME_RECORDS = {"rules.Rule", "categories.Scope", "extensions.DocField"}
+
+
+def test_compiled_dataclasses_write_out_their_init():
+    """Compiled, a dataclass's generated ``__init__`` runs as interpreted Python, about 10x slower than a
+    written-out one: the records made per text (segments, phrases, cues, symbols...) write theirs."""
+    generated = []
+    for module, tree in _module_trees():
+        for node in tree.body:
+            if isinstance(node, ast.ClassDef) and any(
+                "dataclass" in ast.unparse(d) for d in node.decorator_list
+            ):
+                has_init = any(isinstance(b, ast.FunctionDef) and b.name == "__init__" for b in node.body)
+                if not has_init and f"{module}.{node.name}" not in _LOAD_TIME_RECORDS:
+                    generated.append(f"{module}.{node.name}")
+    assert generated == []
