@@ -58,6 +58,7 @@ class RepairContext:
         self._last_content: list[int] | None = None
         self._next_content: list[int] | None = None
         self._next_same: tuple[list[int], list[int]] | None = None  # (word ids, next_same of their words)
+        self._norms: tuple[list[int], list[str]] | None = None  # (word ids, their norms)
 
     # -- words ----------------------------------------------------------------------------------------
     def word_class(self, word: str, i: int | None = None) -> str | None:
@@ -96,6 +97,13 @@ class RepairContext:
             is_word = self.lexicon.is_word
             self._next_content = first_from(len(words), lambda j: not is_word(words[j], "function_word"))
         return self._next_content[i]
+
+    def norms_of(self, word_ids: list[int]) -> list[str]:
+        """The norms of the tokens ``word_ids``, kept for the next shape that asks about the same list (the
+        shapes search one word list per Doc unless a repair took words from it)."""
+        if self._norms is None or self._norms[0] is not word_ids:
+            self._norms = (word_ids, [self.words[i] for i in word_ids])
+        return self._norms[1]
 
     def next_same(self, word_ids: list[int], words: list[str]) -> list[int]:
         """:func:`next_same` of ``words`` (the norms of ``word_ids``), kept for the next shape that asks

@@ -14,7 +14,7 @@ REPEAT_MAX: Final = 6  # longest repeated stretch, in words ("I like the feel of
 
 def repetitions(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
     """The repetitions among the words ``word_ids`` (token indices)."""
-    words = [ctx.words[i] for i in word_ids]
+    words = ctx.norms_of(word_ids)
     candidates = _candidates(words, ctx.next_same(word_ids, words))
     repairs = []
     resume = 0  # repetitions do not overlap

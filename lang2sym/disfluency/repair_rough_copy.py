@@ -21,7 +21,7 @@ _ROUGH_OPENER_CLASSES: Final = frozenset({"pronoun", "wh", "aux", "det"})
 
 def rough_copies(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
     """The rough copies among the words ``word_ids`` (token indices)."""
-    words = [ctx.words[i] for i in word_ids]
+    words = ctx.norms_of(word_ids)
     repairs = []
     resume = 0  # rough copies do not overlap
     for n in _candidates(ctx, words, word_ids):

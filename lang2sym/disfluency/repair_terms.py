@@ -46,7 +46,7 @@ class _TermSearch:
     def __init__(self, ctx: RepairContext, word_ids: list[int]):
         self.ctx, self.lexicon = ctx, ctx.lexicon
         self.word_ids = word_ids
-        self.words = [ctx.words[i] for i in word_ids]
+        self.words = ctx.norms_of(word_ids)
         self._last_wh: list[int] | None = None
 
     def candidates(self) -> list[int]:

@@ -57,14 +57,22 @@ class SentenceScanner:
     __slots__ = ("lex", "g", "idx", "w", "m", "h", "after_straight", "kinds", "_dispatch")
 
     def __init__(
-        self, lex: Lexicon, g: GrammarWords, idx: list[int], norms, masks, heads, dispatch: RuleDispatch
+        self,
+        lex: Lexicon,
+        g: GrammarWords,
+        idx: list[int],
+        norms: list[str],
+        masks: list[int],
+        heads: list[int],
+        dispatch: RuleDispatch,
     ):
         self.lex = lex
         self.g = g
         self.idx = idx
-        self.w: list[str] = [norms[i] for i in idx]
-        self.m: list[int] = [masks[i] for i in idx]
-        self.h: list[int] = [heads[i] for i in idx]
+        whole = len(idx) == len(norms)  # a sentence of every token: the Doc's lists, read and never changed
+        self.w: list[str] = norms if whole else [norms[i] for i in idx]
+        self.m: list[int] = masks if whole else [masks[i] for i in idx]
+        self.h: list[int] = heads if whole else [heads[i] for i in idx]
         self.after_straight = False
         self.kinds: set[str] = set()  # the kinds of the segments made: which sentence passes have work
         self._dispatch = dispatch
