@@ -14,7 +14,7 @@ the same result in any pipeline, with or without a sentencizer before them.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Final
+from typing import Final, cast
 
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 from spacy.tokens import Doc
@@ -47,18 +47,20 @@ class TokenFeatures:
         n = len(doc)
         columns: list[list[int]] = doc.to_array(_ATTRS).T.tolist() if n else [[], [], [], []]
         orths, spaces, starts, opens = columns
-        # One pass over the tokens, each looked up once: compiled, this loop is most of the features' cost.
-        known = lexicon.known_tokens
+        # One pass over the tokens, each looked up once. Compiled, a value typed int is unboxed when read and
+        # boxed again (a new Python int: the masks are large) when stored, so the words' entries are read
+        # as objects and go into the lists as they are; this loop was most of the features' cost.
+        known = cast("dict[object, tuple[str, str, object, object]]", lexicon.known_tokens)
         texts: list[str] = []
         norms: list[str] = []
-        masks: list[int] = []
-        heads: list[int] = []
+        masks: list[object] = []
+        heads: list[object] = []
         parts: list[str] = []  # the text's pieces: each token and its trailing space
         present = 0
-        for orth, space in zip(orths, spaces, strict=True):
+        for orth, space in zip(cast("list[object]", orths), spaces, strict=True):
             info = known.get(orth)
             if info is None:
-                info = lexicon.token(orth, doc.vocab)
+                info = cast("tuple[str, str, object, object]", lexicon.token(cast(int, orth), doc.vocab))
             text, word, mask, head = info
             texts.append(text)
             norms.append(word)
@@ -67,11 +69,11 @@ class TokenFeatures:
             parts.append(text)
             if space:
                 parts.append(" ")
-            present |= mask | head
+            present |= cast(int, mask) | cast(int, head)
         self.texts: list[str] = texts
         self.norms: list[str] = norms
-        self.masks: list[int] = masks
-        self.heads: list[int] = heads
+        self.masks: list[int] = cast("list[int]", masks)
+        self.heads: list[int] = cast("list[int]", heads)
         self.spaces: list[int] = spaces  # 1 where the token has a trailing space
         self.starts: list[int] = starts
         self.text: str = "".join(parts)
@@ -141,6 +143,13 @@ def features(doc: Doc, lexicon: Lexicon, sentences: bool = True) -> TokenFeature
     built = TokenFeatures(doc, lexicon)
     extensions.put(doc, extensions.FEATURES, built)
     return built
+
+
+def pick(values: list[int], idx: list[int]) -> list[int]:
+    """``[values[i] for i in idx]``, the items copied as objects: compiled, each int item would be unboxed
+    and then boxed again into a new Python int (masks are large numbers)."""
+    items = cast("list[object]", values)
+    return cast("list[int]", [items[i] for i in idx])
 
 
 def last_before(n: int, keep: Callable[[int], bool]) -> list[int]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Final
 
+from ..features import pick
 from ..lexicon import DIGIT_START, PUNCT, Lexicon, Match, bits
 from . import scan_actions as actions
 from . import scan_places as places
@@ -71,8 +72,8 @@ class SentenceScanner:
         self.idx = idx
         whole = len(idx) == len(norms)  # a sentence of every token: the Doc's lists, read and never changed
         self.w: list[str] = norms if whole else [norms[i] for i in idx]
-        self.m: list[int] = masks if whole else [masks[i] for i in idx]
-        self.h: list[int] = heads if whole else [heads[i] for i in idx]
+        self.m: list[int] = masks if whole else pick(masks, idx)
+        self.h: list[int] = heads if whole else pick(heads, idx)
         self.after_straight = False
         self.kinds: set[str] = set()  # the kinds of the segments made: which sentence passes have work
         self._dispatch = dispatch
