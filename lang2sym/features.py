@@ -57,7 +57,9 @@ class TokenFeatures:
         heads: list[object] = []
         parts: list[str] = []  # the text's pieces: each token and its trailing space
         present = 0
-        for orth, space in zip(cast("list[object]", orths), spaces, strict=True):
+        orth_objects = cast("list[object]", orths)
+        for i in range(n):
+            orth = orth_objects[i]
             info = known.get(orth)
             if info is None:
                 info = cast("tuple[str, str, object, object]", lexicon.token(cast(int, orth), doc.vocab))
@@ -67,7 +69,7 @@ class TokenFeatures:
             masks.append(mask)
             heads.append(head)
             parts.append(text)
-            if space:
+            if spaces[i]:
                 parts.append(" ")
             present |= cast(int, mask) | cast(int, head)
         self.texts: list[str] = texts

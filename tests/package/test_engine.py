@@ -199,7 +199,7 @@ def test_compiled_module_constants_are_final():
 
 
 #: Dataclasses of compiled modules made only when rules load, where a generated __init__ costs nothing.
-_LOAD_TIME_RECORDS = {"rules.Rule", "categories.Scope", "extensions.DocField"}
+_LOAD_TIME_RECORDS = {"rules.Rule", "extensions.DocField"}
 
 
 def test_compiled_dataclasses_write_out_their_init():
