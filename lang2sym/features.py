@@ -13,7 +13,6 @@ the same result in any pipeline, with or without a sentencizer before them.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Final, cast
 
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
@@ -154,20 +153,23 @@ def pick(values: list[int], idx: list[int]) -> list[int]:
     return cast("list[int]", [items[i] for i in idx])
 
 
-def last_before(n: int, keep: Callable[[int], bool]) -> list[int]:
-    """A prefix array over positions ``0..n``: ``[i]`` = the last ``j < i`` with ``keep(j)``, or -1."""
+def last_before(keep: list[bool]) -> list[int]:
+    """A prefix array over positions ``0..n`` (n = len(keep)): ``[i]`` = the last ``j < i`` with ``keep[j]``,
+    or -1. The flags come as a list, not a function, so compiled callers build them without a call each."""
     out, last = [], -1
-    for j in range(n):
+    for j, kept in enumerate(keep):
         out.append(last)
-        if keep(j):
+        if kept:
             last = j
     out.append(last)
     return out
 
 
-def first_from(n: int, keep: Callable[[int], bool]) -> list[int]:
-    """A suffix array over positions ``0..n``: ``[i]`` = the first ``j >= i`` with ``keep(j)``, or ``n``."""
+def first_from(keep: list[bool]) -> list[int]:
+    """A suffix array over positions ``0..n`` (n = len(keep)): ``[i]`` = the first ``j >= i`` with
+    ``keep[j]``, or ``n``."""
+    n = len(keep)
     out = [n] * (n + 1)
     for j in range(n - 1, -1, -1):
-        out[j] = j if keep(j) else out[j + 1]
+        out[j] = j if keep[j] else out[j + 1]
     return out

@@ -95,7 +95,7 @@ class RepairContext:
         ..." is not walked again for every term."""
         if self._next_content is None:
             is_word = self.lexicon.is_word
-            self._next_content = first_from(len(words), lambda j: not is_word(words[j], "function_word"))
+            self._next_content = first_from([not is_word(w, "function_word") for w in words])
         return self._next_content[i]
 
     def norms_of(self, word_ids: list[int]) -> list[str]:
@@ -121,7 +121,9 @@ class RepairContext:
         """Whether word ``k`` opens its sentence (after punctuation and fillers only)."""
         if self._last_content is None:  # the last token before each that is no punctuation or filler
             masks, fillers = self.masks, self.fillers
-            self._last_content = last_before(len(masks), lambda j: not (masks[j] & PUNCT or j in fillers))
+            self._last_content = last_before(
+                [not (mask & PUNCT or j in fillers) for j, mask in enumerate(masks)]
+            )
         return self._last_content[word_ids[k]] < self.sent_start[word_ids[k]]
 
     def stops(self, categories: tuple[str, ...]) -> set[int]:

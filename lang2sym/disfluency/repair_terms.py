@@ -218,7 +218,7 @@ class _TermSearch:
         """Index of the last wh-word before word ``k`` (-1 if none), from a prefix array built once."""
         if self._last_wh is None:
             words, word_class = self.words, self.ctx.word_class
-            self._last_wh = last_before(len(words), lambda j: word_class(words[j]) == "wh")
+            self._last_wh = last_before([word_class(w) == "wh" for w in words])
         return self._last_wh[k]
 
     # -- the repair --------------------------------------------------------------------------------------

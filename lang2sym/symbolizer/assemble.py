@@ -290,7 +290,7 @@ class _TokenIndex:
         """[i] = the index just after the last token of token ``i``'s sentence (where the next one opens)."""
         if self._sentence_end is None:
             f = self.f
-            opens = first_from(len(f), lambda j: f.sent_start[j] == j)
+            opens = first_from([start == j for j, start in enumerate(f.sent_start)])
             self._sentence_end = [*opens[1:], len(f)]
         return self._sentence_end
 
@@ -300,7 +300,10 @@ class _TokenIndex:
         if self._last_boundary is None:
             f, removed, clause_words = self.f, self.removed, self.clause_words
             self._last_boundary = last_before(
-                len(f), lambda j: j not in removed and bool(f.masks[j] & PUNCT or f.norms[j] in clause_words)
+                [
+                    j not in removed and bool(mask & PUNCT or f.norms[j] in clause_words)
+                    for j, mask in enumerate(f.masks)
+                ]
             )
         return self._last_boundary
 
@@ -309,7 +312,9 @@ class _TokenIndex:
         """[i] = the last kept token before ``i`` that is not punctuation, or -1."""
         if self._last_word is None:
             f, removed = self.f, self.removed
-            self._last_word = last_before(len(f), lambda j: j not in removed and not f.masks[j] & PUNCT)
+            self._last_word = last_before(
+                [j not in removed and not mask & PUNCT for j, mask in enumerate(f.masks)]
+            )
         return self._last_word
 
     @property
@@ -317,12 +322,14 @@ class _TokenIndex:
         """[i] = the first token from ``i`` on that is kept and not whitespace, or ``len(f)``."""
         if self._next_kept is None:
             f, removed = self.f, self.removed
-            self._next_kept = first_from(len(f), lambda j: j not in removed and not f.masks[j] & SPACE)
+            self._next_kept = first_from(
+                [j not in removed and not mask & SPACE for j, mask in enumerate(f.masks)]
+            )
         return self._next_kept
 
     @property
     def next_unremoved(self) -> list[int]:
         """[i] = the first token from ``i`` on that is kept, or ``len(f)``."""
         if self._next_unremoved is None:
-            self._next_unremoved = first_from(len(self.f), lambda j: j not in self.removed)
+            self._next_unremoved = first_from([j not in self.removed for j in range(len(self.f))])
         return self._next_unremoved
