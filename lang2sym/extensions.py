@@ -93,13 +93,15 @@ def _fast_access() -> bool:
 
 
 _FAST: Final = _fast_access()
+#: the user_data key of each field (made once: a key tuple per lookup was a tenth of the lookup)
+_SLOTS: Final = {name: _slot(name) for name in (*FIELDS, *ALIASES)}
 
 
 def get(doc: Doc, name: str) -> Any:
     """``doc._.<name>`` (None when unset)."""
     if _FAST:
         data: dict[Any, Any] = doc.user_data
-        return data.get(_slot(name))
+        return data.get(_SLOTS.get(name) or _slot(name))
     return doc._.get(name)
 
 
@@ -107,7 +109,7 @@ def put(doc: Doc, name: str, value: Any) -> None:
     """``doc._.<name> = value``."""
     if _FAST:
         data: dict[Any, Any] = doc.user_data
-        data[_slot(name)] = value
+        data[_SLOTS.get(name) or _slot(name)] = value
     else:
         doc._.set(name, value)
 

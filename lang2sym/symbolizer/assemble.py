@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
-from itertools import accumulate
 
 from ..categories import SCOPE_DEFAULTS, Scope
 from ..disfluency.base import RawCue, RawRepair
@@ -150,6 +149,16 @@ def _offsets(phrases: list[Phrase]) -> list[range]:
     return out
 
 
+def _running_max(values: list[int]) -> list[int]:
+    """``list(itertools.accumulate(values, max))``, without a call per item."""
+    out: list[int] = []
+    top = values[0] if values else 0
+    for v in values:
+        top = v if v > top else top
+        out.append(top)
+    return out
+
+
 class _Targets:
     """Which phrases each cue of one Doc changes. Phrases by first token, with their first tokens and the
     running maxima of their last tokens, so that each cue finds its phrases by bisection instead of a pass
@@ -162,8 +171,8 @@ class _Targets:
         self.by_position = sorted(range(len(phrases)), key=lambda k: phrases[k].first)
         ordered = [phrases[k] for k in self.by_position]
         self.starts = [p.first for p in ordered]
-        self.reach_last = list(accumulate((p.last for p in ordered), max))
-        self.reach_end = list(accumulate((p.end for p in ordered), max))
+        self.reach_last = _running_max([p.last for p in ordered])
+        self.reach_end = _running_max([p.end for p in ordered])
         self.tokens = _TokenIndex(f, removed, words.clause_word)
 
     def repair(self, r: RawRepair) -> list[int]:
