@@ -28,11 +28,13 @@ class RunCuttingTokenizer:
     def __init__(self, tokenizer, max_run: int = MAX_RUN):
         self.tokenizer = tokenizer
         self.max_run = max_run
+        self._find_long_run = _long_run(max_run).search
 
     def __call__(self, text: str) -> Doc:
-        cuts = _cuts(text, self.max_run)
-        if not cuts:
+        # the test of _cuts, inlined: this runs once per text, and most texts have no long run
+        if len(text) <= self.max_run or not self._find_long_run(text):
             return self.tokenizer(text)
+        cuts = _cuts(text, self.max_run)
         bounds = [0, *cuts, len(text)]
         pieces = [self.tokenizer(text[a:b]) for a, b in zip(bounds, bounds[1:], strict=False)]
         return Doc.from_docs(pieces, ensure_whitespace=False)
