@@ -3,6 +3,7 @@ read by the symbolizer."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..lexicon import PUNCT, SPACE
@@ -69,7 +70,7 @@ class RawRepair:
         object.__setattr__(self, "rule", rule)
 
 
-def covered(cues) -> set[int]:
+def covered(cues: Sequence[RawCue] | None) -> set[int]:
     """Token indices covered by a list of RawCue."""
     return {i for c in cues or () for i in range(c.start, c.end)}
 

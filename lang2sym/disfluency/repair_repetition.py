@@ -81,7 +81,9 @@ def repeats_into_reparanda(
     return out
 
 
-def _repeat_at(ctx: RepairContext, words, word_ids, n: int) -> tuple[int, list[int]] | None:
+def _repeat_at(
+    ctx: RepairContext, words: list[str], word_ids: list[int], n: int
+) -> tuple[int, list[int]] | None:
     """``(size, start of every copy)`` of the longest stretch repeated at word ``n``, if any."""
     first = words[n]
     for size in range(REPEAT_MAX, 0, -1):
@@ -99,7 +101,7 @@ def _repeat_at(ctx: RepairContext, words, word_ids, n: int) -> tuple[int, list[i
     return None
 
 
-def _next_copy(ctx: RepairContext, words, word_ids, n: int, size: int) -> int | None:
+def _next_copy(ctx: RepairContext, words: list[str], word_ids: list[int], n: int, size: int) -> int | None:
     """Where the copy of ``words[n:n+size]`` that follows it starts: right after it, or after one
     broken-off fragment ("you kn you know", "on t on the")."""
     second = n + size
@@ -114,7 +116,9 @@ def _next_copy(ctx: RepairContext, words, word_ids, n: int, size: int) -> int | 
     return None
 
 
-def _copy_follows(ctx: RepairContext, words, word_ids, n: int, second: int, size: int) -> bool:
+def _copy_follows(
+    ctx: RepairContext, words: list[str], word_ids: list[int], n: int, second: int, size: int
+) -> bool:
     if second + size > len(words) or words[n : n + size] != words[second : second + size]:
         return False
     if _not_repetition(ctx, words, n, second, size):
@@ -140,7 +144,7 @@ def _copy_follows(ctx: RepairContext, words, word_ids, n: int, second: int, size
     return not (puncts and any(ctx.word_class(w) == "direction" for w in words[n : n + size]))
 
 
-def _not_repetition(ctx: RepairContext, words, n: int, second: int, size: int) -> bool:
+def _not_repetition(ctx: RepairContext, words: list[str], n: int, second: int, size: int) -> bool:
     """Whether a ``not_repetition`` phrase covers both copies: "bye bye", or a doubled word in a context
     that makes it grammar ("I think that that is it")."""
     if second != n + size:

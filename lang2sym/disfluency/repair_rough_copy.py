@@ -67,7 +67,9 @@ def _candidates(ctx: RepairContext, words: list[str], word_ids: list[int]) -> li
     return sorted(out)
 
 
-def _rough_copy_at(ctx: RepairContext, words, word_ids, n: int) -> tuple[int, int] | None:
+def _rough_copy_at(
+    ctx: RepairContext, words: list[str], word_ids: list[int], n: int
+) -> tuple[int, int] | None:
     """``(start of the repair, words it shares)`` when the words from ``n`` are said again from their
     start and then differently: "we should we must", "you're going round that you're going round the".
 

@@ -20,7 +20,7 @@ from typing import Final
 
 from ..categories import Scope
 from ..features import last_before
-from ..lexicon import BIT, CAPITAL, WH
+from ..lexicon import BIT, CAPITAL, WH, Match
 from .base import RawRepair
 from .repair_context import TERM_SCOPE, RepairContext
 
@@ -137,7 +137,7 @@ class _TermSearch:
             end = more.end
         return end
 
-    def term_applies(self, found, k: int) -> bool:
+    def term_applies(self, found: Match, k: int) -> bool:
         words, word_ids, ctx = self.words, self.word_ids, self.ctx
         rule = found.rule
         prev = words[k - 1] if k > 0 and not ctx.new_sentence(word_ids, k) else ""

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
 from typing import Final
 
 from spacy.tokens import Doc, Span
 
 from .. import extensions
-from ..disfluency.base import RawCue, covered
+from ..disfluency.base import RawCue, RawRepair, covered
 from ..features import TokenFeatures, features
 from ..lexicon import BIT, SPACE, Lexicon
 from ..trust import TrustConfig
@@ -44,10 +45,11 @@ class GuidanceBuilder:
     def __call__(self, doc: Doc, spans: bool = True) -> Doc:
         """Writes ``doc._.l2s_guidance``, and with ``spans`` the span groups whose keys are set."""
         f = features(doc, self.lexicon)
-        markup = extensions.get(doc, extensions.MARKUP) or ()
-        hesitations = extensions.get(doc, extensions.HESITATIONS) or ()
-        repairs = extensions.get(doc, extensions.REPAIRS) or ()
-        scope_cues = extensions.get(doc, extensions.SCOPE_CUES) or ()
+        # typed, so that compiled code reads their fields directly (doc._ values are untyped)
+        markup: Sequence[RawCue] = extensions.get(doc, extensions.MARKUP) or ()
+        hesitations: Sequence[RawCue] = extensions.get(doc, extensions.HESITATIONS) or ()
+        repairs: Sequence[RawRepair] = extensions.get(doc, extensions.REPAIRS) or ()
+        scope_cues: Sequence[RawCue] = extensions.get(doc, extensions.SCOPE_CUES) or ()
         removed = covered(markup) | covered(hesitations)
         for r in repairs:  # everything from the reparandum to the repair goes, commas included
             removed.update(range(r.reparandum[0], r.repair[0]))
@@ -88,7 +90,7 @@ class GuidanceBuilder:
                 ]
         return doc
 
-    def _labels(self, doc: Doc):
+    def _labels(self, doc: Doc) -> Callable[[str], int]:
         """The string-store hash of a span label, memoised per string store (there are few labels)."""
         strings = doc.vocab.strings
         memo = self._hashes.get(id(strings))
@@ -121,7 +123,7 @@ def sentences(f: TokenFeatures, skip: set[int]) -> list[list[int]]:
     return [s for s in out if s]
 
 
-def _parenthetical_markers(cues: list[RawCue], f: TokenFeatures) -> set[int]:
+def _parenthetical_markers(cues: Sequence[RawCue], f: TokenFeatures) -> set[int]:
     """A discourse marker between commas ("for, like, three blocks") and its closing comma: read through."""
     out: set[int] = set()
     for c in cues:
