@@ -133,7 +133,7 @@ def features(doc: Doc, lexicon: Lexicon, sentences: bool = True) -> TokenFeature
     """The Doc's :class:`TokenFeatures`, built on first use (again if the Doc got other tokens since, or if
     another lexicon asks, or, unless the caller reads no sentences (``sentences=False``), if the Doc got
     sentences since: that check costs a microsecond)."""
-    cached = extensions.get(doc, extensions.FEATURES)
+    cached: TokenFeatures | None = extensions.get(doc, extensions.FEATURES)
     if (
         cached is not None
         and cached.lexicon is lexicon

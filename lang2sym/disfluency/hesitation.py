@@ -40,7 +40,9 @@ class HesitationDetector:
         extensions.put(doc, extensions.HESITATIONS, hesitations)
         return doc
 
-    def _marks(self, doc: Doc, f: TokenFeatures, hesitations: list, markup: list, taken: set[int]) -> None:
+    def _marks(
+        self, doc: Doc, f: TokenFeatures, hesitations: list[RawCue], markup: list[RawCue], taken: set[int]
+    ) -> None:
         for category in ("pause_mark", "markup"):
             for rule, m in self.lexicon.text_matches(f.text, category):
                 span = doc.char_span(m.start(), m.end(), alignment_mode="expand")
@@ -54,7 +56,7 @@ class HesitationDetector:
                         continue
                 markup.append(RawCue("markup", span.start, span.end, rule.id))
 
-    def _fillers(self, f: TokenFeatures, hesitations: list, taken: set[int]) -> None:
+    def _fillers(self, f: TokenFeatures, hesitations: list[RawCue], taken: set[int]) -> None:
         words, masks, heads = f.norms, f.masks, f.heads
         for i in range(len(words)):
             if not (masks[i] | heads[i]) & FILLER or i in taken or masks[i] & (PUNCT | SPACE):

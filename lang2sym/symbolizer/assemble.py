@@ -21,6 +21,12 @@ from ..lexicon import PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
 
+#: A cue before it becomes a :class:`Cue`: type, first token, end token, rule, the phrases it changes,
+#: pause seconds, repair characters, interregnum characters.
+_PendingCue = tuple[
+    str, int, int, str, list[int], "float | None", "tuple[int, int] | None", "tuple[int, int] | None"
+]
+
 
 class Assembler:
     """Builds Guidance for a Doc from its phrases (execution order) and its cues; the words that end
@@ -31,7 +37,9 @@ class Assembler:
         self.lexicon = lexicon
         self.words = _ClauseWords(lexicon)
         self._scopes: dict[str, Scope] = {}  # rule id -> its scope
-        self._affects = {category: config.affect(cue_type) for cue_type, category in CUE_CATEGORY.items()}
+        self._affects: dict[str, float] = {
+            category: config.affect(cue_type) for cue_type, category in CUE_CATEGORY.items()
+        }
 
     def confidence(self, cue_types: Iterable[str]) -> float:
         """:func:`lang2sym.trust.symbol_confidence` with this config, computed here: trust.py is not compiled
@@ -67,7 +75,7 @@ class Assembler:
         has_cues = hesitations or repairs or scope_cues
         targets = _Targets(f, phrases, removed, self.words) if has_cues and phrases else None
         # (type, first token, end token, rule, symbols, pause_s, repair chars, interregnum chars)
-        cues: list[tuple] = []
+        cues: list[_PendingCue] = []
         for h in hesitations:
             hit = targets.hesitation(h, self.scope_of(h).max_scope) if targets else []
             cues.append(("hesitation", h.start, h.end, h.rule, hit, h.pause_s, None, None))
