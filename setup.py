@@ -45,6 +45,24 @@ class BuildAfresh(build_ext):
         super().run()
 
 
+def doc_arrays() -> list:
+    """``lang2sym._doc_arrays``, Cython reading spaCy's token structs, compiled against the spaCy of the build
+    (a build requirement); it records that version, and lang2sym uses it only under the same spaCy."""
+    import numpy
+    import spacy
+    from Cython.Build import cythonize
+    from setuptools import Extension
+
+    extension = Extension(
+        "lang2sym._doc_arrays",
+        ["lang2sym/_doc_arrays.pyx"],
+        language="c++",  # as spaCy itself: its headers use C++ types
+        include_dirs=[numpy.get_include()],  # spaCy's Doc header cimports numpy
+        define_macros=[("LANG2SYM_SPACY_VERSION", f'"{spacy.__version__}"')],
+    )
+    return cythonize([extension], quiet=True)
+
+
 def ext_modules() -> list:
     if os.environ.get("LANG2SYM_PURE_BUILD", "0") not in ("", "0"):
         return []  # and the tree's compiled files stay: they may be another environment's
@@ -55,7 +73,7 @@ def ext_modules() -> list:
         ["--ignore-missing-imports", "--follow-imports=skip", *compiled_modules()],
         opt_level="2",
         multi_file=True,
-    )
+    ) + doc_arrays()
 
 
 if __name__ == "__main__":  # setuptools runs this file as __main__; tests import compiled_modules()

@@ -48,6 +48,9 @@ COMPILED = (
     "disfluency.repair_terms",
     "disfluency.uncertainty",
 )
+#: compiled helpers that are not a compiled copy of a source (Cython; lang2sym.features decides on its own
+#: whether to use it)
+HELPERS = ("_doc_arrays",)
 PACKAGE = Path(__file__).parent
 _SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 
@@ -75,9 +78,10 @@ def unusable(package: Path = PACKAGE) -> str | None:
     missing = [m for m, path in built.items() if path is None]
     if missing:
         return f"lang2sym/{source(missing[0], package).relative_to(package)} has no compiled file beside it"
+    helpers = {extension(h, package) for h in HELPERS}
     for folder in {source(m, package).parent for m in COMPILED}:
         for path in folder.iterdir():
-            if path.name.endswith(_SUFFIXES) and path not in built.values():
+            if path.name.endswith(_SUFFIXES) and path not in built.values() and path not in helpers:
                 return f"lang2sym/{path.relative_to(package)} is left from an earlier build"
     if not (package.parent / "pyproject.toml").is_file():
         return None  # an installed package: its sources do not change (and pip's file times say nothing)

@@ -13,15 +13,47 @@ the same result in any pipeline, with or without a sentencizer before them.
 
 from __future__ import annotations
 
-from typing import Final, cast
+from typing import Any, Final, cast
 
+from spacy.about import __version__ as spacy_version
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 from spacy.tokens import Doc
 
-from . import extensions
+from . import _engine, extensions
 from .lexicon import PUNCT, SENT_CHAR, Lexicon
 
 _ATTRS: Final = [ORTH, SPACY, IDX, SENT_START]
+
+
+def _struct_reader() -> Any:
+    """:mod:`lang2sym._doc_arrays` when the compiled engine runs and that helper was built against the spaCy
+    that runs (it reads spaCy's C structs, whose layout is the build's); else None: ``doc.to_array``."""
+    if _engine.ENGINE != "compiled":
+        return None
+    try:
+        from . import _doc_arrays
+    except ImportError:
+        return None
+    return _doc_arrays if _doc_arrays.SPACY_VERSION == spacy_version else None
+
+
+#: the Doc reader of the token features, or None (see :func:`_struct_reader`)
+DOC_READER: Final = _struct_reader()
+
+
+def doc_columns(doc: Doc) -> list[list[int]]:
+    """``doc.to_array([ORTH, SPACY, IDX, SENT_START]).T.tolist()``: each token's word, trailing space,
+    offset and sentence start."""
+    if DOC_READER is not None:
+        return cast("list[list[int]]", DOC_READER.columns(doc))
+    return doc.to_array(_ATTRS).T.tolist() if len(doc) else [[], [], [], []]
+
+
+def has_sentences(doc: Doc) -> bool:
+    """``doc.has_annotation("SENT_START")``."""
+    if DOC_READER is not None:
+        return bool(DOC_READER.has_sentences(doc))
+    return bool(doc.has_annotation("SENT_START"))
 
 
 class TokenFeatures:
@@ -44,7 +76,7 @@ class TokenFeatures:
 
     def __init__(self, doc: Doc, lexicon: Lexicon):
         n = len(doc)
-        columns: list[list[int]] = doc.to_array(_ATTRS).T.tolist() if n else [[], [], [], []]
+        columns = doc_columns(doc)
         orths, spaces, starts, opens = columns
         # One pass over the tokens, each looked up once. Compiled, a value typed int is unboxed when read and
         # boxed again (a new Python int: the masks are large) when stored, so the words' entries are read
@@ -138,7 +170,7 @@ def features(doc: Doc, lexicon: Lexicon, sentences: bool = True) -> TokenFeature
         cached is not None
         and cached.lexicon is lexicon
         and len(cached) == len(doc)
-        and not (sentences and cached.own_sentences and doc.has_annotation("SENT_START"))
+        and not (sentences and cached.own_sentences and has_sentences(doc))
     ):
         return cached
     built = TokenFeatures(doc, lexicon)

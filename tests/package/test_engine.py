@@ -35,13 +35,16 @@ def test_setup_compiles_the_modules_the_engine_lists():
 def test_the_test_command_runs_the_compiled_engine(symbolizer):
     """``make test`` installs the compiled engine; a run with LANG2SYM_PURE=1 must get the pure one."""
     symbolizer("go left")
+    from lang2sym.features import DOC_READER
+
     if os.environ.get("LANG2SYM_PURE", "0") not in ("", "0"):
-        assert (_engine.ENGINE, _engine.loaded_compiled()) == ("pure", [])
+        assert (_engine.ENGINE, _engine.loaded_compiled(), DOC_READER) == ("pure", [], None)
         return
     why = _engine.unusable() or "the package was installed as pure Python (LANG2SYM_PURE_BUILD)"
     assert _engine.ENGINE == "compiled", why
     assert _engine.loaded_compiled() == list(_engine.COMPILED)
     assert _engine.unusable() is None
+    assert DOC_READER is not None, "lang2sym._doc_arrays is missing or was built for another spaCy"
 
 
 def test_the_pure_engine_gives_the_same_answers(symbolizer):
@@ -99,6 +102,13 @@ def test_a_compiled_file_left_from_an_earlier_build_turns_the_whole_engine_pure(
     package = _fake_package(tmp_path)
     (package / ("trust" + SUFFIX)).write_bytes(b"")  # trust.py is not compiled (any more)
     assert _engine.unusable(package) == f"lang2sym/trust{SUFFIX} is left from an earlier build"
+
+
+def test_a_cython_helper_is_not_a_leftover(tmp_path):
+    package = _fake_package(tmp_path)
+    for helper in _engine.HELPERS:
+        (package / (helper + SUFFIX)).write_bytes(b"")
+    assert _engine.unusable(package) is None
 
 
 def test_setup_removes_the_files_of_earlier_builds(tmp_path):

@@ -37,12 +37,13 @@ def test_wheel_contents(wheel):
 
 
 def test_wheel_holds_the_compiled_engine_and_nothing_older(wheel):
-    """One extension per module of lang2sym/_engine.py, one shared library, none from earlier builds."""
+    """One extension per module of lang2sym/_engine.py and per Cython helper, one shared library, none from
+    earlier builds."""
     from lang2sym import _engine
 
     suffix = importlib.machinery.EXTENSION_SUFFIXES[0]
     names = [n for n in zipfile.ZipFile(wheel).namelist() if n.endswith(suffix)]
-    expected = {f"lang2sym/{m.replace('.', '/')}{suffix}" for m in _engine.COMPILED}
+    expected = {f"lang2sym/{m.replace('.', '/')}{suffix}" for m in (*_engine.COMPILED, *_engine.HELPERS)}
     assert {n for n in names if n.startswith("lang2sym/")} == expected
     assert len([n for n in names if "__mypyc" in n]) == 1
 
@@ -65,6 +66,7 @@ def test_plain_install_loads_data_and_symbolizes(wheel, tmp_path):
         "import lang2sym, sys; from lang2sym import _engine, datasets, symbolize; "
         "assert lang2sym.__file__.startswith(sys.argv[1]), lang2sym.__file__; "
         "assert _engine.ENGINE == 'compiled', _engine.unusable(); "
+        "from lang2sym.features import DOC_READER; assert DOC_READER is not None; "
         "df = datasets.load(); plan = datasets.load_floorplan('school'); "
         "from lang2sym.realizer import realize; realize(['U', 'L'], rng=1); "
         "print(len(df), len(datasets.floorplan_names()), symbolize('take the second left').directions)"

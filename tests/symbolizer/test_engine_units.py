@@ -8,6 +8,7 @@ from itertools import combinations_with_replacement
 import pytest
 import spacy
 from golden_outputs import golden_record, load, own_inputs
+from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 
 from lang2sym import extensions
 from lang2sym.disfluency.base import RawCue, covered, word_indices
@@ -70,6 +71,30 @@ def test_fields_are_registered_and_get_put_use_the_slot_of_doc_underscore():
     assert extensions.get(doc, extensions.REPAIRS) == ["y"]
     doc._.l2s_hedges = ["z"]  # the old name of l2s_scope_cues
     assert extensions.get(doc, extensions.SCOPE_CUES) == ["z"] and doc._.l2s_scope_cues == ["z"]
+
+
+def _reads(doc):
+    return doc.to_array([ORTH, SPACY, IDX, SENT_START]).T.tolist() if len(doc) else [[], [], [], []]
+
+
+def test_the_doc_reads_are_spacys(nlp):
+    """What the features read of a Doc (straight from spaCy's structs when the compiled engine runs, else
+    through doc.to_array) is what spaCy's own calls give: on the dataset's texts, with and without
+    sentences, with sentence starts set by hand, and on Docs of 0 and 1 tokens."""
+    from lang2sym import datasets
+    from lang2sym.features import doc_columns, has_sentences
+
+    sentencizer = spacy.blank("en")
+    sentencizer.add_pipe("sentencizer")
+    docs = [nlp.make_doc(e["text"]) for e in list(datasets.iter_entries())[:400]]
+    docs += [sentencizer(e["text"]) for e in list(datasets.iter_entries())[:100]]
+    by_hand = nlp.make_doc("turn left then go straight")
+    by_hand[3].is_sent_start = True
+    docs += [by_hand, nlp.make_doc(""), nlp.make_doc("left"), nlp.make_doc("  go\n\nleft  ")]
+    for doc in docs:
+        assert doc_columns(doc) == _reads(doc), doc.text
+        assert has_sentences(doc) == doc.has_annotation("SENT_START"), doc.text
+    assert any(has_sentences(d) for d in docs) and not all(has_sentences(d) for d in docs)
 
 
 # -- scanning one sentence ------------------------------------------------------------------------------
