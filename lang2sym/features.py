@@ -32,7 +32,7 @@ def _struct_reader() -> Any:
         return None
     try:
         from . import _doc_arrays
-    except ImportError:
+    except Exception:  # not built (ImportError), or built for a spaCy whose types differ (ValueError)
         return None
     return _doc_arrays if _doc_arrays.SPACY_VERSION == spacy_version else None
 

@@ -157,6 +157,25 @@ def test_a_stale_engine_warns_and_runs_pure(tmp_path):
     assert "lang2sym/lexicon.py changed after it was compiled; running the pure-Python engine" in child.stdout
 
 
+def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
+    """In a child on the compiled engine: the struct reader is the helper built for this spaCy, or none
+    (the spaCy 3.7.5 venv runs the tree's helper, built for .venv's spaCy, and must fall back to
+    doc.to_array), and the answers are right either way."""
+    script = (
+        "import spacy\n"
+        "from lang2sym import _engine, features, symbolize\n"
+        "reader = features.DOC_READER\n"
+        "assert reader is None or reader.SPACY_VERSION == spacy.__version__, (reader, spacy.__version__)\n"
+        "assert symbolize('take the second left, um, then right').directions == ['U', 'L', 'R']\n"
+        "print(_engine.ENGINE, reader is not None)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "LANG2SYM_PURE"}
+    child = subprocess.run(
+        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert child.returncode == 0, child.stderr
+
+
 def test_frozen_records_survive_pickling(symbolizer):
     """spaCy's n_process pickles Docs with their Guidance; a compiled frozen dataclass needs __reduce__."""
     from lang2sym.categories import SCOPE_DEFAULTS
