@@ -134,6 +134,16 @@ def test_no_compiled_files_is_the_pure_engine_without_a_warning(tmp_path):
     assert _engine.unusable(package) is None
 
 
+def _run_without_pure(script: str) -> subprocess.CompletedProcess:
+    """Run ``script`` in a child as it would run without LANG2SYM_PURE; it must succeed."""
+    env = {k: v for k, v in os.environ.items() if k != "LANG2SYM_PURE"}
+    child = subprocess.run(
+        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert child.returncode == 0, child.stderr
+    return child
+
+
 def test_a_stale_engine_warns_and_runs_pure(tmp_path):
     """In a child whose engine finds a stale file: the warning names it and nothing compiled is loaded."""
     script = (
@@ -149,11 +159,7 @@ def test_a_stale_engine_warns_and_runs_pure(tmp_path):
         "symbolize('go left')\n"
         "assert not e.loaded_compiled(), e.loaded_compiled()\n"
     )
-    env = {k: v for k, v in os.environ.items() if k != "LANG2SYM_PURE"}
-    child = subprocess.run(
-        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
-    )
-    assert child.returncode == 0, child.stderr
+    child = _run_without_pure(script)
     assert "lang2sym/lexicon.py changed after it was compiled; running the pure-Python engine" in child.stdout
 
 
@@ -169,11 +175,11 @@ def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
         "assert symbolize('take the second left, um, then right').directions == ['U', 'L', 'R']\n"
         "print(_engine.ENGINE, reader is not None)\n"
     )
-    env = {k: v for k, v in os.environ.items() if k != "LANG2SYM_PURE"}
-    child = subprocess.run(
-        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
-    )
-    assert child.returncode == 0, child.stderr
+    engine, used = _run_without_pure(script).stdout.split()
+    if _engine.ENGINE == "compiled":  # this process runs as the child does: the same reader
+        from lang2sym.features import DOC_READER
+
+        assert (engine, used) == ("compiled", str(DOC_READER is not None))
 
 
 def test_frozen_records_survive_pickling(symbolizer):
