@@ -87,10 +87,7 @@ class RuleComponent:
         raise NotImplementedError
 
     def __call__(self, doc):
-        worker = self.worker
-        if worker is None or self._version != self.store.version:
-            worker = self._current_worker()
-        return worker(doc)
+        return self._current_worker()(doc)
 
     def _current_worker(self):
         """The worker for the current rules (rebuilt when they changed since the last Doc)."""
@@ -189,10 +186,7 @@ class SymbolizerComponent(RuleComponent):
     def __call__(self, doc, spans: bool = True):
         """``spans=False`` (per call: ``nlp.pipe(texts, component_cfg={name: {"spans": False}})``) leaves the
         span groups out, for a caller that only reads the Guidance, as :class:`lang2sym.Symbolizer` does."""
-        worker = self.worker
-        if worker is None or self._version != self.store.version:
-            worker = self._current_worker()
-        return worker(doc, spans)
+        return self._current_worker()(doc, spans)
 
     def score(self, examples, **kwargs) -> dict:
         """Precision, recall and F1 of the cue and phrase spans against ``example.reference.spans``

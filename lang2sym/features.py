@@ -1,8 +1,9 @@
 """Per-document token features, computed once and shared by every lang2sym component.
 
 Making a spaCy Token object costs more than most rule lookups, and every component reads the same few things
-of each token, so the first component to ask reads the Doc's arrays once (``doc.to_array``: the word, its
-trailing space, its offset, its sentence start) and looks each word up once in the lexicon's memo of
+of each token, so the first component to ask reads the Doc's arrays once (the word, its trailing space, its
+offset, its sentence start: from spaCy's structs through :mod:`lang2sym._doc_arrays` when it was built for
+this spaCy, else ``doc.to_array``) and looks each word up once in the lexicon's memo of
 ``(text, norm, mask, heads)`` (:meth:`lang2sym.lexicon.Lexicon.token`). The result is kept on the Doc
 (``doc._.l2s_features``, see :mod:`lang2sym.extensions`).
 
@@ -76,8 +77,7 @@ class TokenFeatures:
 
     def __init__(self, doc: Doc, lexicon: Lexicon):
         n = len(doc)
-        columns = doc_columns(doc)
-        orths, spaces, starts, opens = columns
+        orths, spaces, starts, opens = doc_columns(doc)
         # One pass over the tokens, each looked up once. Compiled, a value typed int is unboxed when read and
         # boxed again (a new Python int: the masks are large) when stored, so the words' entries are read
         # as objects and go into the lists as they are; this loop was most of the features' cost.
@@ -164,7 +164,7 @@ class TokenFeatures:
 def features(doc: Doc, lexicon: Lexicon, sentences: bool = True) -> TokenFeatures:
     """The Doc's :class:`TokenFeatures`, built on first use (again if the Doc got other tokens since, or if
     another lexicon asks, or, unless the caller reads no sentences (``sentences=False``), if the Doc got
-    sentences since: that check costs a microsecond)."""
+    sentences since)."""
     cached: TokenFeatures | None = extensions.get(doc, extensions.FEATURES)
     if (
         cached is not None
