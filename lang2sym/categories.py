@@ -152,8 +152,7 @@ class Scope:
     def __init__(
         self, direction: str, max_scope: int | None = None, terminated_by: tuple[str, ...] = ()
     ) -> None:
-        # Written out: Rule.scope makes one per call, and compiled, a generated dataclass __init__ runs as
-        # interpreted Python (see lang2sym.symbolizer.segments.Segment).
+        # written out for the compiled engine (Rule.scope makes one per call): see lang2sym/frozen.py
         object.__setattr__(self, "direction", direction)
         object.__setattr__(self, "max_scope", max_scope)
         object.__setattr__(self, "terminated_by", terminated_by)

@@ -1,4 +1,10 @@
-"""What the frozen dataclasses of the compiled engine share."""
+"""What the dataclasses of the compiled engine share.
+
+The records made for every text (segments, phrases, cues, symbols, Guidance...) write out their ``__init__``.
+Compiled by mypyc, the ``__init__`` a dataclass generates runs as interpreted Python: 420 ns to make a frozen
+record against 28 ns written out (docs/performance.md). ``tests/package/test_engine.py`` keeps it so. The
+frozen ones set their fields with ``object.__setattr__``, which compiles to a direct store.
+"""
 
 from __future__ import annotations
 

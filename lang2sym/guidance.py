@@ -47,8 +47,7 @@ class Cue:
         start_s: float | None = None,
         end_s: float | None = None,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "type", type)
         object.__setattr__(self, "text", text)
         object.__setattr__(self, "start", start)
@@ -108,8 +107,7 @@ class Symbol:
         rule: str,
         cues: tuple[int, ...] = (),
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "direction", direction)
         object.__setattr__(self, "confidence", confidence)
         object.__setattr__(self, "start", start)
@@ -147,8 +145,7 @@ class Landmark:
         start: int,
         end: int,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "text", text)
         object.__setattr__(self, "start", start)
         object.__setattr__(self, "end", end)
@@ -185,8 +182,7 @@ class Guidance:
         tau_h: float | None = None,
         audio: AudioInfo | None = None,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "text", text)
         object.__setattr__(self, "symbols", symbols)
         object.__setattr__(self, "cues", cues)

@@ -31,8 +31,7 @@ class RunCuttingTokenizer:
         self._find_long_run = _long_run(max_run).search
 
     def __call__(self, text: str) -> Doc:
-        # the test of _cuts, inlined: this runs once per text, and most texts have no long run
-        if len(text) <= self.max_run or not self._find_long_run(text):
+        if len(text) <= self.max_run or not self._find_long_run(text):  # most texts: no long run
             return self.tokenizer(text)
         cuts = _cuts(text, self.max_run)
         bounds = [0, *cuts, len(text)]
@@ -70,9 +69,8 @@ def _long_run(max_run: int) -> re.Pattern:
 
 def _cuts(text: str, max_run: int) -> list[int]:
     """Character offsets that cut every run of more than ``max_run`` non-whitespace characters into
-    pieces of ``max_run`` (whitespace as ``str.isspace``, which is what spaCy splits on)."""
-    if len(text) <= max_run or not _long_run(max_run).search(text):
-        return []
+    pieces of ``max_run`` (whitespace as ``str.isspace``, which is what spaCy splits on). Called for a text
+    that has such a run (``_long_run`` finds them)."""
     cuts: list[int] = []
     start = 0  # start of the current run
     for i, char in enumerate(text):

@@ -29,8 +29,7 @@ class RawCue:
         rule: str,
         pause_s: float | None = None,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "category", category)
         object.__setattr__(self, "start", start)
         object.__setattr__(self, "end", end)
@@ -61,8 +60,7 @@ class RawRepair:
         interregnum: tuple[int, int] | None,
         rule: str,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "type", type)
         object.__setattr__(self, "reparandum", reparandum)
         object.__setattr__(self, "repair", repair)

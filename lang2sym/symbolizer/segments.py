@@ -37,8 +37,7 @@ class Segment:
         tail: int = -1,
         times: int = 1,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         self.kind = kind
         self.first = first
         self.last = last
@@ -93,8 +92,7 @@ class Phrase:
         rule: str,
         tail: int = -1,
     ) -> None:
-        # Written out, not generated: compiled, a dataclass's generated __init__ runs as interpreted Python
-        # (slot_tp_init), about 10x slower than this (docs/performance.md).
+        # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "symbols", symbols)
         object.__setattr__(self, "first", first)
         object.__setattr__(self, "last", last)
@@ -115,6 +113,6 @@ class ParseResult:
     landmarks: list[tuple[int, int]]
 
     def __init__(self, phrases: list[Phrase], landmarks: list[tuple[int, int]]) -> None:
-        # Written out: compiled, a generated dataclass __init__ runs as interpreted Python (see Segment).
+        # written out for the compiled engine: see lang2sym/frozen.py
         self.phrases = phrases
         self.landmarks = landmarks

@@ -238,7 +238,7 @@ _LOAD_TIME_RECORDS = {"rules.Rule", "extensions.DocField"}
 
 
 def test_compiled_dataclasses_write_out_their_init():
-    """Compiled, a dataclass's generated ``__init__`` runs as interpreted Python, about 10x slower than a
+    """Compiled, a dataclass's generated ``__init__`` runs as interpreted Python, 15x slower than a
     written-out one: the records made per text (segments, phrases, cues, symbols...) write theirs."""
     generated = []
     for module, tree in _module_trees():
