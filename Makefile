@@ -9,9 +9,10 @@ STAMP  := $(VENV)/.installed
 DEMO_STAMP := $(VENV)/.installed-demo
 DEMO_EXTRAS := audio
 # The hot modules (the list is in lang2sym/_engine.py) are compiled by mypyc at install (setup.py), and the
-# Cython helper lang2sym/_doc_arrays.pyx against spaCy's headers; when a module of their folders changes, the
+# Cython helper lang2sym/pipeline/_doc_arrays.pyx against spaCy's headers; when a module of their folders changes, the
 # install is redone, so the compiled files never lag behind the sources.
-ENGINE := setup.py $(wildcard lang2sym/*.py lang2sym/*.pyx lang2sym/symbolizer/*.py lang2sym/disfluency/*.py)
+ENGINE := setup.py $(wildcard lang2sym/*.py lang2sym/pipeline/*.py lang2sym/pipeline/*.pyx lang2sym/rules/*.py \
+  lang2sym/symbolizer/*.py lang2sym/disfluency/*.py)
 APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 
 # The lowest spaCy that pyproject.toml allows gets its own small venv (the core package only) and runs the
@@ -83,5 +84,5 @@ sim-results: $(STAMP)
 	$(PY) benchmarks/sim_results.py
 
 clean:
-	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl *__mypyc*.so .mypy_cache lang2sym/_doc_arrays.cpp
+	rm -rf $(VENV) $(LOW) build *.egg-info demo.jsonl *__mypyc*.so .mypy_cache lang2sym/pipeline/_doc_arrays.cpp
 	find lang2sym -name '*.so' -delete

@@ -46,16 +46,17 @@ class BuildAfresh(build_ext):
 
 
 def doc_arrays() -> list:
-    """``lang2sym._doc_arrays``, Cython reading spaCy's token structs, compiled against the spaCy of the build
-    (a build requirement); it records that version, and lang2sym uses it only under the same spaCy."""
+    """``lang2sym.pipeline._doc_arrays``, Cython reading spaCy's token structs, compiled against the spaCy of
+    the build (a build requirement); it records that version, and lang2sym uses it only under the same
+    spaCy."""
     import numpy
     import spacy
     from Cython.Build import cythonize
     from setuptools import Extension
 
     extension = Extension(
-        "lang2sym._doc_arrays",
-        ["lang2sym/_doc_arrays.pyx"],
+        "lang2sym.pipeline._doc_arrays",
+        ["lang2sym/pipeline/_doc_arrays.pyx"],
         language="c++",  # as spaCy itself: its headers use C++ types
         include_dirs=[numpy.get_include()],  # spaCy's Doc header cimports numpy
         define_macros=[("LANG2SYM_SPACY_VERSION", f'"{spacy.__version__}"')],

@@ -46,7 +46,7 @@ from audio_wer import load  # noqa: E402
 from machine import machine  # noqa: E402
 
 from lang2sym import Symbolizer  # noqa: E402
-from lang2sym.audio import AudioRequest  # noqa: E402
+from lang2sym.audio import AudioRequest, analyze_many  # noqa: E402
 from lang2sym.audio.domain_lm import (  # noqa: E402
     realizer_sentence,
 )
@@ -103,7 +103,7 @@ def speed(symbolizer: Symbolizer, folder: Path, runs: int) -> None:
     )
 
     def run(request: AudioRequest):
-        return next(symbolizer.analyze_audio_many([request]))
+        return next(analyze_many(symbolizer, [request]))
 
     first_align = timed(lambda: run(AudioRequest(path, text)), 1)
     first_recognition = timed(lambda: run(AudioRequest(path)), 1)
@@ -225,7 +225,7 @@ def pause_scores(symbolizer, items, snr: float, folder: Path, transcript: bool) 
         noisy = folder / f"n{k}_{snr}.wav"
         sf.write(noisy, with_noise(clean, snr, seed=k), rate)
         request = AudioRequest(noisy, text if transcript else None)
-        g = next(symbolizer.analyze_audio_many([request], errors="return"))
+        g = next(analyze_many(symbolizer, [request], errors="return"))
         true += len(truth)
         if isinstance(g, Exception):
             print(f"    {path.name}: {g}")
@@ -280,7 +280,7 @@ def filler_scores(symbolizer, items, snr: float, written: bool) -> str:
     onset = []
     for k, (audio, rate, text, with_filler, truth) in enumerate(items):
         request = AudioRequest((with_noise(audio, snr, seed=k), rate), with_filler if written else text)
-        g = next(symbolizer.analyze_audio_many([request], errors="return"))
+        g = next(analyze_many(symbolizer, [request], errors="return"))
         true += len(truth)
         if isinstance(g, Exception):
             continue
@@ -313,7 +313,7 @@ def wrong_transcripts(symbolizer, items, snr: float) -> str:
             if transcript is None:
                 continue
             g = next(
-                symbolizer.analyze_audio_many([AudioRequest((samples, rate), transcript)], errors="return")
+                analyze_many(symbolizer, [AudioRequest((samples, rate), transcript)], errors="return")
             )
             outcome = (
                 0
@@ -332,8 +332,9 @@ def cold_start(folder: Path, runs: int) -> None:
     sf.write(folder / "five_n.wav", with_noise(clean, 30), rate)
     exe = shutil.which("lang2sym") or str(Path(sys.executable).with_name("lang2sym"))
     args = ["analyze", str(folder / "five_n.wav"), "--transcript", FIVE_S_TEXT, "--format", "json"]
-    # lang2sym hides torch from thinc while spaCy loads (lang2sym/_spacy.py); the plain spaCy baseline pays
-    # for torch's import whenever torch is installed (the sim extra), so the fair floor hides it too
+    # lang2sym hides torch from thinc while spaCy loads (lang2sym/pipeline/_spacy.py); the plain spaCy
+    # baseline pays for torch's import whenever torch is installed (the sim extra), so the fair floor hides it
+    # too
     baseline = "import spacy; spacy.blank('en')"
     print(f"cold start (whole process, median of {runs}; {load()}):")
     rows = (

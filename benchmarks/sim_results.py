@@ -109,7 +109,7 @@ def fmt(values: list, scale: float = 1.0, digits: int = 1) -> str:
 def save(fig, out: Path) -> None:
     import matplotlib.pyplot as plt
 
-    from lang2sym.io import save_figure
+    from lang2sym.io.atomic import save_figure
 
     fig.tight_layout()
     save_figure(fig, out, dpi=100)

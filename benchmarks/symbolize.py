@@ -31,7 +31,7 @@ from pathlib import Path
 from machine import machine
 
 ROUTE_CORPORA = ("routes/r2r.jsonl", "routes/maptask.jsonl", "routes/scout.jsonl")
-#: spaCy's import and a blank English pipeline, with torch hidden the way lang2sym/_spacy.py hides it
+#: spaCy's import and a blank English pipeline, with torch hidden the way lang2sym/pipeline/_spacy.py hides it
 SPACY_FLOOR = "import sys; sys.modules['torch'] = None; import spacy; spacy.blank('en')"
 
 
@@ -61,7 +61,7 @@ def proxy_pipeline(spacy):
     from spacy.language import Language
     from spacy.matcher import Matcher, PhraseMatcher
 
-    from lang2sym.rules import RuleSet
+    from lang2sym.rules.ruleset import RuleSet
 
     rules = RuleSet.default()
     nlp = spacy.blank("en")
@@ -186,7 +186,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from lang2sym import Symbolizer, _engine
-    from lang2sym._spacy import import_spacy
+    from lang2sym.pipeline._spacy import import_spacy
 
     spacy = import_spacy()
     texts, described = benchmark_texts(args.n, args.eval_dir)

@@ -109,7 +109,7 @@ def _read_transcript(path: Path) -> str:
 
 
 def _symbolizer(min_pause: float):
-    from lang2sym.pipeline import Symbolizer
+    from lang2sym.pipeline.api import Symbolizer
 
     try:
         return Symbolizer(TrustConfig(min_pause_s=min_pause))
@@ -118,10 +118,10 @@ def _symbolizer(min_pause: float):
 
 
 def _one(symbolizer, file: str, transcript, words, fmt, output, plot) -> None:
-    from lang2sym.audio import AudioError, AudioRequest
+    from lang2sym.audio import AudioError, AudioRequest, analyze_many
 
     try:
-        guidance = next(symbolizer.analyze_audio_many([AudioRequest(file, transcript, words)]))
+        guidance = next(analyze_many(symbolizer, [AudioRequest(file, transcript, words)]))
     except AudioError as exc:
         fail(str(exc))
     record = guidance.to_dict()
@@ -208,13 +208,13 @@ def _request(fields: dict[str, Any], base: Path):
 
 def _batch(symbolizer, rows: Iterator[Row], out: IO[str], advance) -> tuple[int, int]:
     """One JSONL record per row, in order; a bad recording gets ``{"line": N, "error": ...}``."""
-    from lang2sym.audio import AudioError
+    from lang2sym.audio import AudioError, analyze_many
 
     n = bad = 0
     for line, fields, request in rows:
         result = request
         if not isinstance(request, str):
-            result = next(symbolizer.analyze_audio_many([request], errors="return"))
+            result = next(analyze_many(symbolizer, [request], errors="return"))
             result = str(result) if isinstance(result, AudioError) else result
         record = _record(line, fields, result)
         bad += "error" in record

@@ -47,7 +47,7 @@ def dumps(record: dict[str, Any]) -> str:
 
 
 def _chunk_results(symbolizer, chunk: list[Record]) -> Iterator[dict[str, Any]]:
-    from lang2sym.pipeline import check_text
+    from lang2sym.pipeline.api import check_text
 
     problems = []
     for record in chunk:

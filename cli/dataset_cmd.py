@@ -218,7 +218,7 @@ def show(
 
 
 def _save(figure: Figure, out: Path) -> None:
-    from lang2sym.io import save_figure
+    from lang2sym.io.atomic import save_figure
 
     if not out.parent.is_dir():
         fail(f"--out {out}: directory {out.parent} does not exist")

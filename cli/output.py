@@ -1,5 +1,5 @@
-"""Where a command's output goes (stdout or a file written through lang2sym.io), its progress bar and its
-closing count: one copy for every command that writes records."""
+"""Where a command's output goes (stdout or a file written through lang2sym.io.atomic), its progress bar and
+its closing count: one copy for every command that writes records."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from typing import IO
 
 import typer
 
-from lang2sym.io import Terminated, atomic_write, replaced_atomically
+from lang2sym.io.atomic import Terminated, atomic_write, replaced_atomically
 
 from .errors import fail, say
 
@@ -19,8 +19,8 @@ PROGRESS_MIN = 200  # show a progress bar only for inputs at least this long
 
 @contextmanager
 def output_stream(path: str | None) -> Iterator[IO[str]]:
-    """stdout for None or '-'; else the file, written atomically when it is a regular file (lang2sym.io).
-    Ctrl-C or SIGTERM says whether the file was left as it was, then goes on up."""
+    """stdout for None or '-'; else the file, written atomically when it is a regular file
+    (lang2sym.io.atomic). Ctrl-C or SIGTERM says whether the file was left as it was, then goes on up."""
     to_stdout = path is None or path == "-"
     try:
         if to_stdout:

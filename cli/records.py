@@ -8,8 +8,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-from lang2sym.jsonl import parse_object, split_lines
-from lang2sym.textfile import TextFile, TextFileError, open_text
+from lang2sym.io.jsonl import parse_object, split_lines
+from lang2sym.io.textfile import TextFile, TextFileError, open_text
 
 FORMATS = ("txt", "jsonl", "csv")
 #: Longest CSV field read, in characters (the csv module's default is 131,072). Longer guidance texts are
@@ -53,7 +53,7 @@ def input_format(path: str, given: str | None) -> str:
 
 def open_input(path: str, stdin: IO[bytes]) -> TextFile:
     """Open ``path`` (or stdin for ``-``) as text, checked whole first: a file that cannot be decoded is an
-    InputError before any record is read (lang2sym.textfile)."""
+    InputError before any record is read (lang2sym.io.textfile)."""
     try:
         return open_text(stdin if path == "-" else path, "stdin" if path == "-" else path)
     except TextFileError as exc:

@@ -11,7 +11,8 @@ def rule_set(replace: Path | None, add: list[Path], remove: list[str]):
     """The shipped rules, or those of ``replace``; minus the ids in ``remove``; plus the rules of the files
     in ``add`` (removal comes first, so that a rule can be replaced by one with the same id).
     None when no option is given (the Symbolizer then uses the shipped rules). Bad files or ids exit 2."""
-    from lang2sym.rules import CUE_CATEGORIES, LEXICON_CATEGORIES, RuleError, RuleSet
+    from lang2sym.rules.categories import CUE_CATEGORIES, LEXICON_CATEGORIES
+    from lang2sym.rules.ruleset import RuleError, RuleSet
 
     if replace is None and not add and not remove:
         return None

@@ -118,7 +118,7 @@ def symbolize_command(
 
 
 def _symbolizer(a_hes: float, a_rep: float, a_unc: float, rules):
-    from lang2sym.pipeline import Symbolizer
+    from lang2sym.pipeline.api import Symbolizer
 
     try:
         config = TrustConfig(a_hes=a_hes, a_rep=a_rep, a_unc=a_unc)

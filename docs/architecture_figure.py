@@ -15,8 +15,13 @@ from pathlib import Path
 BOXES: dict[str, tuple[float, float, str, tuple[str, ...]]] = {
     # the text path: the spaCy pipeline
     "text": (0, 0, "text", ()),
-    "doc": (0, 1, "Doc (tokens + features)", ("tokenizer", "features", "extensions")),
-    "cues": (0, 2, "cues\n(disfluency detectors)", ("disfluency", "components")),
+    "doc": (
+        0,
+        1,
+        "Doc (tokens + features)",
+        ("pipeline.tokenizer", "pipeline.features", "pipeline.extensions"),
+    ),
+    "cues": (0, 2, "cues\n(disfluency detectors)", ("disfluency", "pipeline.components")),
     "symbols": (
         0,
         3,
@@ -64,9 +69,9 @@ ARROWS = (
 )
 #: The layers below the flows: (title, modules), drawn as bands.
 LAYERS = (
-    ("API and CLI", ("pipeline", "frame", "html_view", "cli")),
-    ("rules as data", ("rules", "rule_store", "categories", "lexicon")),
-    ("shared chores", ("io", "jsonl", "textfile", "floorplan", "trust")),
+    ("API and CLI", ("pipeline.api", "frame", "html_view", "cli")),
+    ("rules as data", ("rules.ruleset", "rules.store", "rules.categories", "rules.lexicon")),
+    ("shared chores", ("io.atomic", "io.jsonl", "io.textfile", "floorplan", "trust")),
 )
 ROW_NAMES = ("text", "audio", "simulation", "dataset")
 COLOURS = ("#dbe9f6", "#fde2c8", "#d9f0d3", "#eadcf0")
@@ -79,7 +84,7 @@ def draw(out: Path) -> None:
     import matplotlib.pyplot as plt
     from matplotlib.patches import FancyBboxPatch
 
-    from lang2sym.io import save_figure
+    from lang2sym.io.atomic import save_figure
 
     width, height, dx, dy = 2.3, 0.95, 3.0, 1.55
     fig, ax = plt.subplots(figsize=(16, 10.5))

@@ -18,18 +18,18 @@ from . import _engine  # noqa: F401  (first: it decides between the compiled and
 __version__ = "0.1.0"
 
 _EXPORTS = {
-    "symbolize": "pipeline",
-    "Symbolizer": "pipeline",
-    "build_pipeline": "pipeline",
-    "MAX_CHARS": "pipeline",
+    "symbolize": "pipeline.api",
+    "Symbolizer": "pipeline.api",
+    "build_pipeline": "pipeline.api",
+    "MAX_CHARS": "pipeline.api",
     "TrustConfig": "trust",
     "Guidance": "guidance",
     "Symbol": "guidance",
     "Cue": "guidance",
     "Landmark": "guidance",
-    "RuleSet": "rules",
-    "Rule": "rules",
-    "RuleError": "rules",
+    "RuleSet": "rules.ruleset",
+    "Rule": "rules.ruleset",
+    "RuleError": "rules.ruleset",
     "FloorPlan": "floorplan",
     "analyze_audio": "audio",
 }
@@ -39,8 +39,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from .audio import analyze_audio
     from .floorplan import FloorPlan
     from .guidance import Cue, Guidance, Landmark, Symbol
-    from .pipeline import MAX_CHARS, Symbolizer, build_pipeline, symbolize
-    from .rules import Rule, RuleError, RuleSet
+    from .pipeline.api import MAX_CHARS, Symbolizer, build_pipeline, symbolize
+    from .rules.ruleset import Rule, RuleError, RuleSet
     from .trust import TrustConfig
 
 

@@ -23,12 +23,12 @@ from pathlib import Path
 #: the modules setup.py compiles (it reads this list)
 COMPILED = (
     "frozen",
-    "rules",
-    "categories",
+    "rules.ruleset",
+    "rules.categories",
     "guidance",
-    "extensions",
-    "lexicon",
-    "features",
+    "pipeline.extensions",
+    "rules.lexicon",
+    "pipeline.features",
     "symbolizer.assemble",
     "symbolizer.classes",
     "symbolizer.component",
@@ -48,9 +48,9 @@ COMPILED = (
     "disfluency.repair_terms",
     "disfluency.uncertainty",
 )
-#: compiled helpers that are not a compiled copy of a source (Cython; lang2sym.features decides on its own
-#: whether to use it)
-HELPERS = ("_doc_arrays",)
+#: compiled helpers that are not a compiled copy of a source (Cython; lang2sym.pipeline.features decides on
+#: its own whether to use it)
+HELPERS = ("pipeline._doc_arrays",)
 PACKAGE = Path(__file__).parent
 _SUFFIXES = tuple(importlib.machinery.EXTENSION_SUFFIXES)
 

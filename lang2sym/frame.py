@@ -2,8 +2,8 @@
 
 :func:`symbolize_frame` is a plain function of one pandas frame, so it runs unchanged as
 ``ddf.map_partitions(symbolize_frame, ..., meta=symbolize_meta(ddf))``. On a worker it builds its
-:class:`~lang2sym.pipeline.Symbolizer` once per process (and thread), from ``config`` and ``rules``, which are
-small to send with each task; a Symbolizer object itself is never shipped. See docs/scaling.md.
+:class:`~lang2sym.pipeline.api.Symbolizer` once per process (and thread), from ``config`` and ``rules``, which
+are small to send with each task; a Symbolizer object itself is never shipped. See docs/scaling.md.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
-from .pipeline import MAX_CHARS, Symbolizer
+from .pipeline.api import MAX_CHARS, Symbolizer
 from .trust import TrustConfig
 
 if TYPE_CHECKING:  # pragma: no cover

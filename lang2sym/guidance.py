@@ -1,4 +1,5 @@
-"""The result of symbolizing one piece of guidance: symbols, confidences, tau_h and the cues behind them."""
+"""The result of symbolizing one piece of guidance: symbols, confidences, tau_h and the cues behind them, and
+for a recording the audio facts (:class:`AudioInfo`: words, pauses) that the audio front end fills in."""
 
 from __future__ import annotations
 
@@ -8,7 +9,6 @@ from typing import TYPE_CHECKING, Any
 from .frozen import reduce_frozen
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .audio.types import AudioInfo
     from .trust import TrustConfig
 
 
@@ -155,6 +155,118 @@ class Landmark:
 
     def to_dict(self) -> dict[str, Any]:
         return {"text": self.text, "start": self.start, "end": self.end}
+
+
+@dataclass(frozen=True)
+class WordTiming:
+    """One word heard in the audio, ``start``/``end`` in seconds.
+
+    ``span`` is the word's character span in :attr:`Guidance.text` (None until the heard text is built).
+    """
+
+    word: str
+    start: float
+    end: float
+    span: tuple[int, int] | None = None
+
+    def __init__(self, word: str, start: float, end: float, span: tuple[int, int] | None = None) -> None:
+        # written out for the compiled engine: see lang2sym/frozen.py
+        object.__setattr__(self, "word", word)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "span", span)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"word": self.word, "start": round(self.start, 3), "end": round(self.end, 3)}
+
+
+@dataclass(frozen=True)
+class Pause:
+    """A pause between words: ``silent`` (no speech) or ``filled`` (uh, um, er...), times in seconds.
+
+    ``after`` is the index in :attr:`AudioInfo.words` of the word it follows (None before the first word).
+    ``cue`` is the index of the hesitation cue it became in :attr:`Guidance.cues`.
+    """
+
+    start: float
+    end: float
+    kind: str
+    after: int | None = None
+    cue: int | None = None
+
+    def __init__(
+        self, start: float, end: float, kind: str, after: int | None = None, cue: int | None = None
+    ) -> None:
+        # written out for the compiled engine: see lang2sym/frozen.py
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "kind", kind)
+        object.__setattr__(self, "after", after)
+        object.__setattr__(self, "cue", cue)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
+    @property
+    def duration(self) -> float:
+        return self.end - self.start
+
+    def to_dict(self) -> dict[str, Any]:
+        start, end = round(self.start, 3), round(self.end, 3)
+        return {"start": start, "end": end, "kind": self.kind, "after": self.after}
+
+
+@dataclass(frozen=True)
+class AudioInfo:
+    """The audio facts behind a Guidance: length, original sample rate, the timing source, words, pauses.
+
+    ``notes`` says what the analysis had to assume (e.g. words spelled out because the dictionary lacks them).
+    """
+
+    duration_s: float
+    sample_rate: int
+    source: str
+    words: tuple[WordTiming, ...] = ()
+    pauses: tuple[Pause, ...] = ()
+    notes: tuple[str, ...] = ()
+    name: str = ""
+
+    def __init__(
+        self,
+        duration_s: float,
+        sample_rate: int,
+        source: str,
+        words: tuple[WordTiming, ...] = (),
+        pauses: tuple[Pause, ...] = (),
+        notes: tuple[str, ...] = (),
+        name: str = "",
+    ) -> None:
+        # written out for the compiled engine: see lang2sym/frozen.py
+        object.__setattr__(self, "duration_s", duration_s)
+        object.__setattr__(self, "sample_rate", sample_rate)
+        object.__setattr__(self, "source", source)
+        object.__setattr__(self, "words", words)
+        object.__setattr__(self, "pauses", pauses)
+        object.__setattr__(self, "notes", notes)
+        object.__setattr__(self, "name", name)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "duration_s": round(self.duration_s, 3),
+            "sample_rate": self.sample_rate,
+            "source": self.source,
+            "words": [w.to_dict() for w in self.words],
+            "pauses": [p.to_dict() for p in self.pauses],
+        }
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
 
 
 @dataclass(frozen=True)

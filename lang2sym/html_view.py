@@ -18,7 +18,7 @@ from collections.abc import Iterable, Sequence
 from html import escape
 from typing import TYPE_CHECKING
 
-from .io import atomic_write
+from .io.atomic import atomic_write
 
 if TYPE_CHECKING:  # pragma: no cover
     from .guidance import Cue, Guidance
@@ -123,8 +123,8 @@ def render_page(
 
 
 def write_page(path: str | os.PathLike, guidance: Iterable[Guidance], **options) -> None:
-    """Write :func:`render_page` (same options) to ``path`` with :func:`lang2sym.io.atomic_write`: a regular
-    file is replaced only once the page is complete; a device, FIFO or symlink is written through."""
+    """Write :func:`render_page` (same options) to ``path`` with :func:`lang2sym.io.atomic.atomic_write`: a
+    regular file is replaced only once the page is complete; a device, FIFO or symlink is written through."""
     page = render_page(guidance, **options)
     with atomic_write(path) as out:
         out.write(page)

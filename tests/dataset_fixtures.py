@@ -11,7 +11,7 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from lang2sym.datasets import tau_h_of
+from lang2sym.trust import tau_h_of
 
 # grid: a 3 x 3 block of corridors.   g - h - i
 #                                     |   |   |

@@ -9,6 +9,6 @@ See docs/audio.md.
 """
 
 from .analyze import analyze_audio, analyze_many
-from .types import AudioError, AudioInfo, AudioRequest, Pause, WordTiming
+from .types import AudioError, AudioRequest
 
-__all__ = ["AudioError", "AudioInfo", "AudioRequest", "Pause", "WordTiming", "analyze_audio", "analyze_many"]
+__all__ = ["AudioError", "AudioRequest", "analyze_audio", "analyze_many"]

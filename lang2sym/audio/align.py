@@ -13,9 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..guidance import WordTiming
 from . import sphinx
 from .transcript import Token
-from .types import AudioError, WordTiming
+from .types import AudioError
 
 _FILLER_P = 0.3  # prior of a filler in each gap (with the insertion penalty, tuned on a dev set)
 #: An inserted filler shorter than this is a decoder artefact (a drawn-out vowel split off its word), not a

@@ -11,18 +11,19 @@ from collections.abc import Iterable, Iterator
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+from ..guidance import AudioInfo
 from .align import Heard, align
 from .assemble import heard_text, to_guidance
 from .pauses import energy, silent_pauses, uncovered_speech
 from .reading import Audio, load_audio
 from .recognize import recognize
 from .transcript import tokenize
-from .types import AudioError, AudioInfo, AudioRequest
+from .types import AudioError, AudioRequest
 from .words_json import check_fits, read_words
 
 if TYPE_CHECKING:  # pragma: no cover
     from lang2sym.guidance import Guidance
-    from lang2sym.pipeline import Symbolizer
+    from lang2sym.pipeline.api import Symbolizer
     from lang2sym.trust import TrustConfig
 
 #: How far (s) a pause may reach into the neighbouring words: decoder timings are good to a frame or two,
@@ -52,7 +53,7 @@ def analyze_audio(
 
 @lru_cache(maxsize=4)
 def _symbolizer(config: TrustConfig) -> Symbolizer:
-    from lang2sym.pipeline import Symbolizer
+    from lang2sym.pipeline.api import Symbolizer
 
     return Symbolizer(config)
 

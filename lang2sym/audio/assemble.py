@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+from ..guidance import AudioInfo, Pause, WordTiming
 from .align import Heard
-from .types import AudioInfo, Pause, WordTiming
 
 
 @dataclass(frozen=True)

@@ -65,7 +65,7 @@ def _place_names() -> tuple[str, ...]:
 
 def lexicon_phrases() -> list[str]:
     """Every word and phrase of the symbolizer's rules (directions, verbs, hedges, fillers, ...)."""
-    from lang2sym.rules import RuleSet
+    from lang2sym.rules.ruleset import RuleSet
 
     return sorted({phrase for rule in RuleSet.default() for phrase in (rule.words or ())})
 

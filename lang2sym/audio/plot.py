@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lang2sym.io import save_figure
+from lang2sym.io.atomic import save_figure
 
 from .pauses import HOP_S, WINDOW_S, energy
 from .reading import RATE

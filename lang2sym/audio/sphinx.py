@@ -13,8 +13,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..guidance import WordTiming
 from . import lexicon
-from .types import AudioError, WordTiming
+from .types import AudioError
 
 FRAME_S = 0.01  # pocketsphinx reports frames of 10 ms
 #: Filled pauses the grammar may insert between transcript words (all in the shipped dictionary).

@@ -13,7 +13,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .types import AudioError, WordTiming
+from ..guidance import WordTiming
+from .types import AudioError
 
 #: Given timings may overrun the audio by this much (recognisers round to frames) before it is an error.
 END_SLACK_S = 0.25

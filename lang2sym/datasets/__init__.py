@@ -13,10 +13,9 @@ The entry format is ``docs/dataset-format.md``; the labelling rules are the spec
 - :mod:`.validation`: every problem in the dataset; :mod:`.statistics`: the counts;
 - :mod:`.plot`: a floor plan or an entry drawn with matplotlib.
 
-The gold-label maths (:func:`expected_confidence`, :func:`tau_h_of`) is :mod:`lang2sym.trust`'s.
+The gold-label maths (``expected_confidence``, ``tau_h_of``) is :mod:`lang2sym.trust`'s; the dataset page's
+figures are :mod:`.datasheet`'s.
 """
-
-from lang2sym.trust import CUE_TYPES, expected_confidence, tau_h_of
 
 from .reading import DatasetError, data_root, entry_count, floorplan_names, iter_entries, load, load_floorplan
 from .schema import FIELDS, OPTIONAL_FIELDS, ORIGINS, PHENOMENA, SPLITS, STYLES
@@ -24,7 +23,6 @@ from .statistics import stats
 from .validation import Problem, validate
 
 __all__ = [
-    "CUE_TYPES", "FIELDS", "OPTIONAL_FIELDS", "ORIGINS", "PHENOMENA", "SPLITS", "STYLES", "DatasetError",
-    "Problem", "data_root", "entry_count", "expected_confidence", "floorplan_names", "iter_entries", "load",
-    "load_floorplan", "stats", "tau_h_of", "validate",
+    "FIELDS", "OPTIONAL_FIELDS", "ORIGINS", "PHENOMENA", "SPLITS", "STYLES", "DatasetError", "Problem",
+    "data_root", "entry_count", "floorplan_names", "iter_entries", "load", "load_floorplan", "stats", "validate",
 ]  # fmt: skip

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from lang2sym.floorplan import FloorPlan
-from lang2sym.jsonl import file_lines, json_objects
+from lang2sym.io.jsonl import file_lines, json_objects
 
 from .schema import FIELDS, SPLITS
 

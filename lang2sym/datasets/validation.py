@@ -16,8 +16,8 @@ from importlib.resources.abc import Traversable
 from typing import Any
 
 from lang2sym.floorplan import ExecutionError, FloorPlan, FloorPlanError
-from lang2sym.jsonl import parse_object
-from lang2sym.textfile import TextFileError, open_text
+from lang2sym.io.jsonl import parse_object
+from lang2sym.io.textfile import TextFileError, open_text
 from lang2sym.trust import CONFIDENCE_TOLERANCE, CUE_TYPES, TrustConfig, expected_confidence
 
 from .reading import entry_lines, read_floorplan, resolve

@@ -1,12 +1,12 @@
-"""What the detectors leave on a Doc (see :mod:`lang2sym.extensions`): raw cues and repairs in token offsets,
-read by the symbolizer."""
+"""What the detectors leave on a Doc (see :mod:`lang2sym.pipeline.extensions`): raw cues and repairs in token
+offsets, read by the symbolizer."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..lexicon import PUNCT, SPACE
+from ..rules.lexicon import PUNCT, SPACE
 
 
 @dataclass(frozen=True)
@@ -35,11 +35,6 @@ class RawCue:
         object.__setattr__(self, "end", end)
         object.__setattr__(self, "rule", rule)
         object.__setattr__(self, "pause_s", pause_s)
-
-    @property
-    def kind(self) -> str:
-        """The old name of :attr:`category`."""
-        return self.category
 
 
 @dataclass(frozen=True)

@@ -6,9 +6,9 @@ from typing import Final
 
 from spacy.tokens import Doc
 
-from .. import extensions
-from ..features import TokenFeatures, features
-from ..lexicon import ALPHA, BIT, PUNCT, SPACE, Lexicon
+from ..pipeline import extensions
+from ..pipeline.features import TokenFeatures, features
+from ..rules.lexicon import ALPHA, BIT, PUNCT, SPACE, Lexicon
 from ..trust import TrustConfig
 from .base import RawCue
 

@@ -11,9 +11,9 @@ from typing import Final
 
 from spacy.tokens import Doc
 
-from .. import extensions
-from ..features import features
-from ..lexicon import BIT, Lexicon
+from ..pipeline import extensions
+from ..pipeline.features import features
+from ..rules.lexicon import BIT, Lexicon
 from .base import RawRepair, covered, word_indices
 from .repair_context import RepairContext, RepairWords
 from .repair_cutoff import cutoffs

@@ -10,9 +10,9 @@ from __future__ import annotations
 from bisect import bisect_left
 from typing import Final
 
-from ..categories import SCOPE_DEFAULTS, Scope
-from ..features import TokenFeatures, first_from, last_before
-from ..lexicon import BIT, CAPITAL, PUNCT, SPACE, Lexicon, bits
+from ..pipeline.features import TokenFeatures, first_from, last_before
+from ..rules.categories import SCOPE_DEFAULTS, Scope
+from ..rules.lexicon import BIT, CAPITAL, PUNCT, SPACE, Lexicon, bits
 
 #: The scope of an editing term whose rule declares none, and of a filler alone as interregnum.
 TERM_SCOPE: Final = SCOPE_DEFAULTS["editing_term"][0]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Final
 
-from ..lexicon import BIT
+from ..rules.lexicon import BIT
 from .base import RawRepair
 from .repair_context import RepairContext
 

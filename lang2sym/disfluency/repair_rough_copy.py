@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Final
 
-from ..lexicon import WH
+from ..rules.lexicon import WH
 from .base import RawRepair
 from .repair_context import RepairContext
 

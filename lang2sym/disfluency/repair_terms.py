@@ -18,9 +18,9 @@ from __future__ import annotations
 from bisect import bisect_right
 from typing import Final
 
-from ..categories import Scope
-from ..features import last_before
-from ..lexicon import BIT, CAPITAL, WH, Match
+from ..pipeline.features import last_before
+from ..rules.categories import Scope
+from ..rules.lexicon import BIT, CAPITAL, WH, Match
 from .base import RawRepair
 from .repair_context import TERM_SCOPE, RepairContext
 

@@ -10,9 +10,9 @@ from typing import Final
 
 from spacy.tokens import Doc
 
-from .. import extensions
-from ..features import features
-from ..lexicon import Lexicon, bits
+from ..pipeline import extensions
+from ..pipeline.features import features
+from ..rules.lexicon import Lexicon, bits
 from .base import RawCue, covered
 
 HEDGE_CATEGORIES: Final = ("uncertainty", "booster", "scope_end", "discourse_marker")

@@ -6,7 +6,7 @@ import os
 from collections.abc import Iterator
 from pathlib import Path
 
-from lang2sym.jsonl import file_lines, json_objects
+from lang2sym.io.jsonl import file_lines, json_objects
 
 #: Environment variable naming the folder that holds ``disfluency/`` and ``routes/``.
 ENV_VAR = "LANG2SYM_EVAL_DIR"

@@ -1,7 +1,4 @@
-"""Score a symbolizer against the Lang2Sym gold labels: symbols, confidences, tau_h and task success.
-
-(Formerly ``lang2sym.dataset_eval``, which still imports.)
-"""
+"""Score a symbolizer against the Lang2Sym gold labels: symbols, confidences, tau_h and task success."""
 
 from __future__ import annotations
 
@@ -108,7 +105,7 @@ def evaluate(
     ``predicted``, ``task_success``) per entry whose symbols or confidences are not exact.
     """
     if symbolizer is None:
-        from lang2sym.pipeline import Symbolizer
+        from lang2sym.pipeline.api import Symbolizer
 
         symbolizer = Symbolizer()
     rows = df.to_dict("records")

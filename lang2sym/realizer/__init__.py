@@ -16,10 +16,8 @@ from what was rendered (cue positions, sentence ends, scope enders: :mod:`.gold`
 from the text. The words are data (:mod:`.lexicon`). :mod:`.templates` makes the dataset's template entries.
 """
 
-from lang2sym.datasets.schema import PHENOMENA
-
 from .gold import Realization
 from .plan import CuePlan
 from .render import VOICES, realize
 
-__all__ = ["PHENOMENA", "VOICES", "CuePlan", "Realization", "realize"]
+__all__ = ["VOICES", "CuePlan", "Realization", "realize"]

@@ -22,7 +22,7 @@ from pathlib import Path
 from lang2sym.datasets.reading import dataset_root
 from lang2sym.datasets.validation import entry_problems, read_plans_and_splits
 from lang2sym.floorplan import HEADINGS, FloorPlan
-from lang2sym.io import atomic_write
+from lang2sym.io.atomic import atomic_write
 
 from .gold import Realization
 from .plan import CuePlan

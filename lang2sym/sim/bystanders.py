@@ -215,7 +215,7 @@ def clear_cache() -> None:
 
 @lru_cache(maxsize=4)
 def _symbolizer(trust: TrustConfig):
-    from lang2sym.pipeline import Symbolizer
+    from lang2sym.pipeline.api import Symbolizer
 
     return Symbolizer(trust)
 

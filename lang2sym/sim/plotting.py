@@ -7,7 +7,7 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from lang2sym.io import save_figure
+from lang2sym.io.atomic import save_figure
 from lang2sym.sim.runs import RANDOM_LOG, TRAINING_LOG, read_config, read_log
 
 

@@ -19,7 +19,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-from lang2sym.io import atomic_write
+from lang2sym.io.atomic import atomic_write
 
 MODEL, CONFIG, TRAINING_LOG, RANDOM_LOG = "model.zip", "config.json", "training_log.csv", "random_log.csv"
 LOG_FIELDS = (
@@ -40,8 +40,8 @@ class RunError(ValueError):
 
 
 def write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` with :func:`lang2sym.io.atomic_write` (regular files atomically; symlinks,
-    devices and FIFOs written through)."""
+    """Write ``data`` to ``path`` with :func:`lang2sym.io.atomic.atomic_write` (regular files atomically;
+    symlinks, devices and FIFOs written through)."""
     with atomic_write(path, "wb") as out:
         out.write(data)
 

@@ -5,7 +5,7 @@
 - uncertainty: post-positioned (right after a phrase, before a clause boundary) hedges that phrase; otherwise
   every phrase from the cue to the end of its sentence, up to "but" or a booster.
 
-The Guidance, its symbols and its cues are built once, at the end, from plain tuples.
+The Guidance, its symbols and its cues are built once, at the end, from plain records.
 """
 
 from __future__ import annotations
@@ -13,19 +13,40 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
 
-from ..categories import SCOPE_DEFAULTS, Scope
 from ..disfluency.base import RawCue, RawRepair
-from ..features import TokenFeatures, first_from, last_before
 from ..guidance import Cue, Guidance, Landmark, Symbol
-from ..lexicon import PUNCT, SPACE, Lexicon
+from ..pipeline.features import TokenFeatures, first_from, last_before
+from ..rules.categories import SCOPE_DEFAULTS, Scope
+from ..rules.lexicon import PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
 
-#: A cue before it becomes a :class:`Cue`: type, first token, end token, rule, the phrases it changes,
-#: pause seconds, repair characters, interregnum characters.
-_PendingCue = tuple[
-    str, int, int, str, list[int], "float | None", "tuple[int, int] | None", "tuple[int, int] | None"
-]
+
+class _PendingCue:
+    """A cue before it becomes a :class:`Cue`: in tokens (``start:end``), with the phrases it changes; a
+    repair's own words and its interregnum are already in characters."""
+
+    __slots__ = ("type", "start", "end", "rule", "phrases", "pause_s", "repair", "interregnum")
+
+    def __init__(
+        self,
+        type: str,
+        start: int,
+        end: int,
+        rule: str,
+        phrases: list[int],
+        pause_s: float | None = None,
+        repair: tuple[int, int] | None = None,
+        interregnum: tuple[int, int] | None = None,
+    ) -> None:
+        self.type = type
+        self.start = start
+        self.end = end
+        self.rule = rule
+        self.phrases = phrases
+        self.pause_s = pause_s
+        self.repair = repair
+        self.interregnum = interregnum
 
 
 class Assembler:
@@ -74,17 +95,15 @@ class Assembler:
         """The Guidance, and the token range of each of its cues."""
         has_cues = hesitations or repairs or scope_cues
         targets = _Targets(f, phrases, removed, self.words) if has_cues and phrases else None
-        # (type, first token, end token, rule, symbols, pause_s, repair chars, interregnum chars)
         cues: list[_PendingCue] = []
         for h in hesitations:
             hit = targets.hesitation(h, self.scope_of(h).max_scope) if targets else []
-            cues.append(("hesitation", h.start, h.end, h.rule, hit, h.pause_s, None, None))
+            cues.append(_PendingCue("hesitation", h.start, h.end, h.rule, hit, h.pause_s))
         for r in repairs:
             hit = targets.repair(r) if targets else []
             inter = f.chars(*r.interregnum) if r.interregnum is not None else None
-            cues.append(
-                (r.type, r.reparandum[0], r.reparandum[1], r.rule, hit, None, f.chars(*r.repair), inter)
-            )
+            first, end = r.reparandum
+            cues.append(_PendingCue(r.type, first, end, r.rule, hit, None, f.chars(*r.repair), inter))
         ends: dict[tuple[str, ...], list[int]] = {}  # terminated_by -> where those cues start
         for h in scope_cues:
             scope = self.scope_of(h)
@@ -95,19 +114,20 @@ class Assembler:
                     c.start for c in scope_cues if c.category in scope.terminated_by
                 )
             hit = targets.hedge_scope(h, ends[scope.terminated_by], scope) if targets else []
-            cues.append(("uncertainty", h.start, h.end, h.rule, hit, None, None, None))
+            cues.append(_PendingCue("uncertainty", h.start, h.end, h.rule, hit))
         text = f.text
         cue_objs: list[Cue] = []
         cue_tokens: list[tuple[int, int]] = []
         if cues:
             offsets = _offsets(phrases)
-            cues.sort(key=lambda c: f.chars(c[1], c[2]))
-            for kind, a, b, rule, phrase_ids, pause_s, repair, inter in cues:
-                first, last = f.chars(a, b)
-                changed = tuple(sorted({s for k in phrase_ids for s in offsets[k]}))
-                cue = Cue(kind, text[first:last], first, last, rule, changed, repair, inter, pause_s)
+            cues.sort(key=lambda c: f.chars(c.start, c.end))
+            for c in cues:
+                first, last = f.chars(c.start, c.end)
+                changed = tuple(sorted({s for k in c.phrases for s in offsets[k]}))
+                words = text[first:last]
+                cue = Cue(c.type, words, first, last, c.rule, changed, c.repair, c.interregnum, c.pause_s)
                 cue_objs.append(cue)
-                cue_tokens.append((a, b))
+                cue_tokens.append((c.start, c.end))
         symbols: list[Symbol] = []
         if cue_objs:
             per_symbol: list[list[int]] = [[] for phrase in phrases for _ in phrase.symbols]

@@ -1,10 +1,10 @@
-"""The lexicon categories the direction grammar reads, as mask bits (see :mod:`lang2sym.lexicon`)."""
+"""The lexicon categories the direction grammar reads, as mask bits (see :mod:`lang2sym.rules.lexicon`)."""
 
 from __future__ import annotations
 
 from typing import Final
 
-from ..lexicon import BIT, Lexicon
+from ..rules.lexicon import BIT, Lexicon
 
 DIRECTION: Final = BIT["direction"]
 STRAIGHT: Final = BIT["straight"]

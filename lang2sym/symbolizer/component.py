@@ -8,10 +8,10 @@ from typing import Final
 
 from spacy.tokens import Doc, Span
 
-from .. import extensions
 from ..disfluency.base import RawCue, RawRepair, covered
-from ..features import TokenFeatures, features
-from ..lexicon import BIT, SPACE, Lexicon
+from ..pipeline import extensions
+from ..pipeline.features import TokenFeatures, features
+from ..rules.lexicon import BIT, SPACE, Lexicon
 from ..trust import TrustConfig
 from .assemble import Assembler
 from .parser import DirectionParser

@@ -13,14 +13,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from ..features import TokenFeatures
-from ..lexicon import Lexicon
+from ..pipeline.features import TokenFeatures
+from ..rules.lexicon import Lexicon
 from . import passes
 from .classes import GrammarWords
 from .scan import RuleDispatch, SentenceScanner
-from .segments import NOT_ACTIONS, STRAIGHT_KINDS, ParseResult, Phrase, Segment, Unit
-
-__all__ = ["DirectionParser", "ParseResult", "Phrase", "STRAIGHT_KINDS", "Segment", "Unit"]
+from .segments import NOT_ACTIONS, ParseResult, Phrase
 
 
 class DirectionParser:
@@ -45,7 +43,8 @@ class DirectionParser:
             segments = scanner.scan(landmarks)
             kinds = scanner.kinds
             if "negation" in kinds:
-                segments = passes.negate(segments, hint_list, scanner.idx, scanner.w, self.words.negation_or)
+                negation_or = self.words.negation_or
+                segments = passes.negate(segments, hint_list, scanner.idx, scanner.words, negation_or)
             if "bare_ordinal" in kinds:
                 segments = passes.inherit_bare_ordinals(segments, hint_list)
             segments = passes.merge(segments)

@@ -4,8 +4,8 @@ may start at a word, and the word tests the rules share.
 The rules themselves are in :mod:`.scan_actions` (turns, straight, "turn around", boundaries, modifiers) and
 :mod:`.scan_places` (places, counts, distances, side locations, ends). Each takes the scanner, a position
 ``p`` in the sentence and whether a verb came shortly before, and returns ``(Segment, next position)`` or
-None. A scanner is made per sentence (``w``: the words' normalised texts, ``m``/``h``: their masks and heads,
-``idx``: their Doc token indices), so nothing of one text stays on the parser.
+None. A scanner is made per sentence (``words``: the words' normalised texts, ``masks``/``heads``: their
+masks and heads, ``idx``: their Doc token indices), so nothing of one text stays on the parser.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Final
 
-from ..features import pick
-from ..lexicon import DIGIT_START, PUNCT, Lexicon, Match, bits
+from ..pipeline.features import pick
+from ..rules.lexicon import DIGIT_START, PUNCT, Lexicon, Match, bits
 from . import scan_actions as actions
 from . import scan_places as places
 from .classes import (
@@ -55,12 +55,12 @@ _ENDS_NOUN_PHRASE: Final = (
 class SentenceScanner:
     """Reads one sentence into :class:`Segment` s."""
 
-    __slots__ = ("lex", "g", "idx", "w", "m", "h", "after_straight", "kinds", "_dispatch")
+    __slots__ = ("lex", "grammar", "idx", "words", "masks", "heads", "after_straight", "kinds", "_dispatch")
 
     def __init__(
         self,
         lex: Lexicon,
-        g: GrammarWords,
+        grammar: GrammarWords,
         idx: list[int],
         norms: list[str],
         masks: list[int],
@@ -68,19 +68,19 @@ class SentenceScanner:
         dispatch: RuleDispatch,
     ):
         self.lex = lex
-        self.g = g
+        self.grammar = grammar
         self.idx = idx
         whole = len(idx) == len(norms)  # a sentence of every token: the Doc's lists, read and never changed
-        self.w: list[str] = norms if whole else [norms[i] for i in idx]
-        self.m: list[int] = masks if whole else pick(masks, idx)
-        self.h: list[int] = heads if whole else pick(heads, idx)
+        self.words: list[str] = norms if whole else [norms[i] for i in idx]
+        self.masks: list[int] = masks if whole else pick(masks, idx)
+        self.heads: list[int] = heads if whole else pick(heads, idx)
         self.after_straight = False
         self.kinds: set[str] = set()  # the kinds of the segments made: which sentence passes have work
         self._dispatch = dispatch
 
     def scan(self, landmarks: list[tuple[int, int]]) -> list[Segment]:
         """The sentence's segments; landmark spans (Doc token indices) are added to ``landmarks``."""
-        w, m, h, idx, dispatch = self.w, self.m, self.h, self.idx, self._dispatch
+        w, m, h, idx, dispatch = self.words, self.masks, self.heads, self.idx, self._dispatch
         segments: list[Segment] = []
         p = 0
         verb_at: int | None = None  # position of a verb waiting for its action ("take ... the second left")
@@ -121,7 +121,7 @@ class SentenceScanner:
 
     def landmark(self, p: int, landmarks: list) -> tuple[Segment | None, int]:
         """A landmark after a landmark preposition ("past the cafeteria"): no symbol, its span reported."""
-        found = self.lex.match(self.w, p, "landmark_prep")
+        found = self.lex.match(self.words, p, "landmark_prep")
         span = self.noun_phrase(found.end) if found is not None else None
         if span is None:
             return None, p
@@ -136,8 +136,8 @@ class SentenceScanner:
     def at(self, p: int, bit: int, category: str | tuple[str, ...]) -> Match | None:
         """The longest phrase of ``category`` (whose mask is ``bit``) at word ``p``; the masks say at once
         when there is none."""
-        if p < len(self.w) and (self.h[p] | self.m[p]) & bit:
-            return self.lex.match(self.w, p, category)
+        if p < len(self.words) and (self.heads[p] | self.masks[p]) & bit:
+            return self.lex.match(self.words, p, category)
         return None
 
     def value_at(self, p: int, bit: int, category: str) -> tuple[int, int] | None:
@@ -151,20 +151,21 @@ class SentenceScanner:
         return str(found.rule.value) if found is not None else ""
 
     def is_verb(self, p: int) -> bool:
-        return bool((self.m[p] | self.h[p]) & _VERB) and (
-            bool(self.m[p] & _VERB) or self.lex.match(self.w, p, ("turn_verb", "motion_verb")) is not None
+        mask = self.masks[p]
+        return bool((mask | self.heads[p]) & _VERB) and (
+            bool(mask & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
         )
 
     def is_filler_word(self, p: int) -> bool:
         """Whether word ``p`` may stand between a verb and its action ("take the sharp left")."""
-        return self.w[p] in self.g.verb_gap_word or bool(self.m[p] & TURN_ADJECTIVE)
+        return self.words[p] in self.grammar.verb_gap_word or bool(self.masks[p] & TURN_ADJECTIVE)
 
     def is_boundary(self, p: int) -> bool:
-        return bool(self.m[p] & (PUNCT | BOUNDARY))
+        return bool(self.masks[p] & (PUNCT | BOUNDARY))
 
     def noun_phrase(self, q: int) -> tuple[int, int] | None:
         """The landmark after a preposition: determiner + up to four words, not a path or count noun."""
-        w, m = self.w, self.m
+        w, m = self.words, self.masks
         start = q
         if q < len(w) and m[q] & DETERMINER:
             q += 1
@@ -173,19 +174,23 @@ class SentenceScanner:
             q += 1
         if q == first:
             return None
-        while q + 1 < len(w) and w[q] in self.g.landmark_and and m[q + 1] & DETERMINER:
+        while q + 1 < len(w) and w[q] in self.grammar.landmark_and and m[q + 1] & DETERMINER:
             r = q + 2  # "past the bookshop and the food court": one landmark
             while r < len(w) and r - q < 6 and not self.ends_noun_phrase(r):
                 r += 1
             if r == q + 2:
                 break
             q = r
-        if m[q - 1] & (PATH_NOUN | COUNT_NOUN) or w[q - 1] in self.g.not_landmark_head:
+        if m[q - 1] & (PATH_NOUN | COUNT_NOUN) or w[q - 1] in self.grammar.not_landmark_head:
             return None
         return start, q
 
     def ends_noun_phrase(self, q: int) -> bool:
-        return self.is_boundary(q) or bool(self.m[q] & _ENDS_NOUN_PHRASE) or self.w[q] in self.g.landmark_end
+        return (
+            self.is_boundary(q)
+            or bool(self.masks[q] & _ENDS_NOUN_PHRASE)
+            or self.words[q] in self.grammar.landmark_end
+        )
 
 
 #: A scanning rule: (scanner, position, a verb shortly before?) -> (segment, next position) or None.
@@ -207,32 +212,32 @@ RULES: Final[tuple[tuple[Rule, int, str | None], ...]] = (
 )
 
 
-def apply_rule(n: int, sc: SentenceScanner, p: int, after_verb: bool) -> tuple[Segment, int] | None:
-    """``RULES[n][0](sc, p, after_verb)``, called by name: compiled, that is a direct C call, where a call
-    through the tuple goes through Python's calling convention and costs more than most rules take."""
+def apply_rule(n: int, scanner: SentenceScanner, p: int, after_verb: bool) -> tuple[Segment, int] | None:
+    """``RULES[n][0](scanner, p, after_verb)``, called by name: compiled, that is a direct C call, where a
+    call through the tuple goes through Python's calling convention and costs more than most rules take."""
     if n == 0:
-        return actions.boundary(sc, p, after_verb)
+        return actions.boundary(scanner, p, after_verb)
     if n == 1:
-        return actions.turn_around(sc, p, after_verb)
+        return actions.turn_around(scanner, p, after_verb)
     if n == 2:
-        return places.end_phrase(sc, p, after_verb)
+        return places.end_phrase(scanner, p, after_verb)
     if n == 3:
-        return places.place(sc, p, after_verb)
+        return places.place(scanner, p, after_verb)
     if n == 4:
-        return places.count_phrase(sc, p, after_verb)
+        return places.count_phrase(scanner, p, after_verb)
     if n == 5:
-        return places.distance_phrase(sc, p, after_verb)
+        return places.distance_phrase(scanner, p, after_verb)
     if n == 6:
-        return places.side_location(sc, p, after_verb)
+        return places.side_location(scanner, p, after_verb)
     if n == 7:
-        return actions.ordinal_turn(sc, p, after_verb)
+        return actions.ordinal_turn(scanner, p, after_verb)
     if n == 8:
-        return actions.turn(sc, p, after_verb)
+        return actions.turn(scanner, p, after_verb)
     if n == 9:
-        return actions.straight(sc, p, after_verb)
+        return actions.straight(scanner, p, after_verb)
     if n == 10:
-        return actions.modifier(sc, p, after_verb)
-    return RULES[n][0](sc, p, after_verb)
+        return actions.modifier(scanner, p, after_verb)
+    return RULES[n][0](scanner, p, after_verb)
 
 
 class RuleDispatch:
@@ -242,9 +247,9 @@ class RuleDispatch:
     most lookups and changes no result. Memoised per word (shared by all Docs: the answer depends on the
     word only)."""
 
-    def __init__(self, g: GrammarWords) -> None:
+    def __init__(self, grammar: GrammarWords) -> None:
         self._rules = [
-            (triggers, getattr(g, first) if first else frozenset()) for _, triggers, first in RULES
+            (triggers, getattr(grammar, first) if first else frozenset()) for _, triggers, first in RULES
         ]
         # word -> its rules, one memo for punctuation tokens and one for the others (keyed by the word
         # alone: a string's hash is cached, a tuple's is not)

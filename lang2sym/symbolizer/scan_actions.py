@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Final
 
-from ..lexicon import PUNCT
+from ..rules.lexicon import PUNCT
 from .classes import (
     AFTER,
     AGAIN,
@@ -48,36 +48,36 @@ _BOUNDARY_BITS: Final = BOUNDARY | SCOPE_END | DISCOURSE_MARKER
 _MODIFIERS: Final = (("repeat", REPEAT), ("negation", NEGATION), ("before", BEFORE), ("after", AFTER))
 
 
-def boundary(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
-    w, m = sc.w, sc.m
+def boundary(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
+    w, m = scanner.words, scanner.masks
     if m[p] & PUNCT:
-        if w[p] in sc.g.transparent_punct:
-            return Segment("skip", sc.idx[p], sc.idx[p]), p + 1
-        return Segment("boundary", sc.idx[p], sc.idx[p], rule=w[p]), p + 1
-    if m[p] & ORDINAL and m[p] & BOUNDARY and ordinal_turn(sc, p, after_verb) is not None:
+        if w[p] in scanner.grammar.transparent_punct:
+            return Segment("skip", scanner.idx[p], scanner.idx[p]), p + 1
+        return Segment("boundary", scanner.idx[p], scanner.idx[p], rule=w[p]), p + 1
+    if m[p] & ORDINAL and m[p] & BOUNDARY and ordinal_turn(scanner, p, after_verb) is not None:
         return None  # "next left": an ordinal turn, not "next" as "then"
-    found = sc.at(p, _BOUNDARY_BITS, _BOUNDARY_CATEGORIES)
+    found = scanner.at(p, _BOUNDARY_BITS, _BOUNDARY_CATEGORIES)
     if found is None:
         return None
     if m[p] & DIRECTION:  # "right so" is a marker, "right" alone is decided later
         return None
-    return Segment("boundary", sc.idx[p], sc.idx[found.end - 1], rule=w[p]), found.end
+    return Segment("boundary", scanner.idx[p], scanner.idx[found.end - 1], rule=w[p]), found.end
 
 
-def turn_around(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
-    found = sc.at(p, TURN_AROUND, "turn_around")
+def turn_around(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
+    found = scanner.at(p, TURN_AROUND, "turn_around")
     if found is None:
         return None
-    return sc.seg("turn_around", p, found.end, ["D"], "sym.turn_around"), found.end
+    return scanner.seg("turn_around", p, found.end, ["D"], "sym.turn_around"), found.end
 
 
-def ordinal_turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "the second left" / "the 2nd turn on the right" = (N-1) x U then the turn."""
-    w, m, g = sc.w, sc.m, sc.g
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
     q = p
     if q < len(w) and w[q] in g.ordinal_determiner:
         q += 1
-    ordinal = sc.value_at(q, ORDINAL, "ordinal")
+    ordinal = scanner.value_at(q, ORDINAL, "ordinal")
     if ordinal is None:
         return None
     n = int(ordinal[0])
@@ -85,15 +85,15 @@ def ordinal_turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
     if r < len(w) and w[r] in g.joining_hyphen:
         r += 1
     if r < len(w) and m[r] & DIRECTION:
-        if side_tail(sc, r + 1) > r + 1 and not (r + 1 < len(w) and w[r + 1] in g.hand_tail_start):
+        if side_tail(scanner, r + 1) > r + 1 and not (r + 1 < len(w) and w[r + 1] in g.hand_tail_start):
             return None
-        direction = sc.direction(r)
+        direction = scanner.direction(r)
         end = r + 1
         if end < len(w) and w[end] in g.hand_tail_start and end + 1 < len(w):
-            end = side_tail(sc, end)
+            end = side_tail(scanner, end)
         while end < len(w) and w[end] in g.ordinal_turn_tail:
             end += 1
-        return sc.seg("ordinal_turn", p, end, ["U"] * (n - 1) + [direction], "sym.ordinal"), end
+        return scanner.seg("ordinal_turn", p, end, ["U"] * (n - 1) + [direction], "sym.ordinal"), end
     # "the second turn on the left", "the third corridor to the right", "the second on the left"
     s = r
     while s < len(w) and s < r + 2 and m[s] & TURN_NOUN:
@@ -103,9 +103,10 @@ def ordinal_turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
         if t < len(w) and m[t] & DETERMINER:
             t += 1
         if t < len(w) and m[t] & DIRECTION:
-            direction = sc.direction(t)
-            end = side_tail(sc, t + 1)
-            return sc.seg("ordinal_turn", p, end, ["U"] * (n - 1) + [direction], "sym.ordinal_turn_on"), end
+            direction = scanner.direction(t)
+            end = side_tail(scanner, t + 1)
+            symbols = ["U"] * (n - 1) + [direction]
+            return scanner.seg("ordinal_turn", p, end, symbols, "sym.ordinal_turn_on"), end
         return None
     if s < len(w) and m[s] & SIDE_NOUN and w[s] not in g.one:
         return None
@@ -114,12 +115,12 @@ def ordinal_turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
     if m[q] & BOUNDARY and not (q > p or s > r):
         return None  # "next, turn left" is a connective, not an ordinal
     # "the second one": the direction comes from a negated or repaired phrase, if any
-    return sc.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=n), max(s, r)
+    return scanner.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=n), max(s, r)
 
 
-def turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "turn left", "take a right", "hang a left", "then a right", "left again"."""
-    w, m, g = sc.w, sc.m, sc.g
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
     q = p
     if w[q] in g.article and q + 1 < len(w):
         q += 1
@@ -127,22 +128,22 @@ def turn(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
         q += 1
     if not m[q] & DIRECTION:
         return None
-    if not is_turn_word(sc, q, after_verb or q > p):
+    if not is_turn_word(scanner, q, after_verb or q > p):
         return None
-    direction = sc.direction(q)
+    direction = scanner.direction(q)
     end = q + 1
     while end < len(w) and w[end] in g.turn_tail:
         end += 1
-    return sc.seg("turn", p, end, [direction], "sym.turn"), end
+    return scanner.seg("turn", p, end, [direction], "sym.turn"), end
 
 
-def is_turn_word(sc: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
+def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     """Whether the direction word at ``q`` is a turn, not an adverb ("right there") or verb ("you left").
 
     After a turn verb it is a turn ("turn right at the lift"); after "then" or a comma, unless an adverb
     follows ("then right there"); elsewhere, unless a preposition follows ("the lift right after it").
     """
-    w, m, g = sc.w, sc.m, sc.g
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
     has_next, has_prev = q + 1 < len(w), q > 0
     nxt = w[q + 1] if has_next else ""
     prev = w[q - 1] if has_prev else ""
@@ -154,7 +155,7 @@ def is_turn_word(sc: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
         return False  # "the right way": correct
     if has_prev and (m[q - 1] & COPULA or prev in g.right_correct_before):
         return False  # "it's right after the lift", "that's right"
-    if q == 0 and nxt == "," and opens_talk(sc, q + 2):
+    if q == 0 and nxt == "," and opens_talk(scanner, q + 2):
         return False  # "Right, so you go straight...": a discourse marker
     if in_turn_slot:
         # "go right ahead" is straight on; "turn right now", "take a right now" are turns
@@ -166,20 +167,20 @@ def is_turn_word(sc: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     return not (has_next and m[q + 1] & RIGHT_ADVERB_NEXT)
 
 
-def opens_talk(sc: SentenceScanner, r: int) -> bool:
+def opens_talk(scanner: SentenceScanner, r: int) -> bool:
     """Whether word ``r`` starts an utterance rather than a list of directions ("so", "you", "okay")."""
-    return r < len(sc.w) and bool(sc.m[r] & (DISCOURSE_MARKER | CLAUSE_SUBJECT))
+    return r < len(scanner.words) and bool(scanner.masks[r] & (DISCOURSE_MARKER | CLAUSE_SUBJECT))
 
 
-def straight(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "go straight", "forward", "down the hall", "follow the corridor", "keep going"."""
-    w, m, g = sc.w, sc.m, sc.g
-    found = sc.at(p, STRAIGHT, "straight")
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
+    found = scanner.at(p, STRAIGHT, "straight")
     if found is not None:
-        return sc.seg("straight", p, found.end, ["U"], "sym.straight"), found.end
+        return scanner.seg("straight", p, found.end, ["U"], "sym.straight"), found.end
     if m[p] & ALONG_PREP and p > 0 and m[p - 1] & MOTION_VERB and p + 1 < len(w) and w[p + 1] in g.along_goal:
         # "go down to the main gallery", "walk up to the desk": along the way to a landmark
-        return sc.seg("straight", p, p + 1, ["U"], "sym.along"), p + 1
+        return scanner.seg("straight", p, p + 1, ["U"], "sym.along"), p + 1
     if m[p] & ALONG_PREP or w[p] in g.follow_verb:
         q = p + 1
         if q < len(w) and m[q] & DETERMINER:
@@ -189,13 +190,13 @@ def straight(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
             if r < len(w) and m[r] & PATH_NOUN:
                 if w[p] in g.way_prep and not after_verb and w[r] in g.way_noun:
                     return None
-                return sc.seg("straight", p, r + 1, ["U"], "sym.along"), r + 1
-            if r >= len(w) or sc.is_boundary(r) or m[r] & DIRECTION:
+                return scanner.seg("straight", p, r + 1, ["U"], "sym.along"), r + 1
+            if r >= len(w) or scanner.is_boundary(r) or m[r] & DIRECTION:
                 break
-            if sc.at(r, END, "end") is not None:
+            if scanner.at(r, END, "end") is not None:
                 break  # "straight down all the way": the end phrase is its own unit
         return None
-    found = sc.at(p, MOTION_VERB, "motion_verb")
+    found = scanner.at(p, MOTION_VERB, "motion_verb")
     if found is not None and w[p] in g.continue_verb:
         end = found.end
         if found.end - p == 1 and w[p] in g.continue_needs_particle:
@@ -205,24 +206,24 @@ def straight(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
                 return None
         if end < len(w) and (m[end] & DIRECTION or w[end] in g.to_place):
             return None
-        return sc.seg("straight", p, end, ["U"], "sym.continue"), end
+        return scanner.seg("straight", p, end, ["U"], "sym.continue"), end
     return None
 
 
-def modifier(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
-    w = sc.w
+def modifier(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
+    w = scanner.words
     for kind, bit in _MODIFIERS:
-        found = sc.at(p, bit, kind)
+        found = scanner.at(p, bit, kind)
         if found is None:
             continue
         if kind in ("before", "after"):
-            if w[p] not in sc.g.clause_preposition:
+            if w[p] not in scanner.grammar.clause_preposition:
                 return None
-            if not (found.end < len(w) and sc.m[found.end] & CLAUSE_SUBJECT):
+            if not (found.end < len(w) and scanner.masks[found.end] & CLAUSE_SUBJECT):
                 return None
         value = int(found.rule.value or 0) if kind == "repeat" else 0
-        return sc.seg(kind, p, found.end, [], f"sym.{kind}", value=value), found.end
-    found = sc.at(p, AGAIN, "again")
+        return scanner.seg(kind, p, found.end, [], f"sym.{kind}", value=value), found.end
+    found = scanner.at(p, AGAIN, "again")
     if found is not None:  # "left again": part of the phrase before it, if any
-        return sc.seg("tail", p, found.end, [], "sym.again"), found.end
+        return scanner.seg("tail", p, found.end, [], "sym.again"), found.end
     return None

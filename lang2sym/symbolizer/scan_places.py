@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ..lexicon import NUMERIC
+from ..rules.lexicon import NUMERIC
 from .classes import (
     APPROX,
     COUNT_NOUN,
@@ -32,19 +32,19 @@ if TYPE_CHECKING:
 Found = tuple[Segment, int] | None
 
 
-def end_phrase(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
-    found = sc.at(p, END, "end")
+def end_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
+    found = scanner.at(p, END, "end")
     if found is None:
         return None
-    end = skip_of_path(sc, found.end)
+    end = skip_of_path(scanner, found.end)
     kind = "location" if found.rule.value == "at" else "end"
-    return sc.seg(kind, p, end, ["U*"], "sym.end"), end
+    return scanner.seg(kind, p, end, ["U*"], "sym.end"), end
 
 
-def skip_of_path(sc: SentenceScanner, q: int) -> int:
+def skip_of_path(scanner: SentenceScanner, q: int) -> int:
     """Skip "of the (long) hall" after an end phrase."""
-    w, m = sc.w, sc.m
-    if q < len(w) and w[q] in sc.g.path_of:
+    w, m = scanner.words, scanner.masks
+    if q < len(w) and w[q] in scanner.grammar.path_of:
         r = q + 1
         if r < len(w) and m[r] & DETERMINER:
             r += 1
@@ -56,20 +56,20 @@ def skip_of_path(sc: SentenceScanner, q: int) -> int:
     return q
 
 
-def place(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def place(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "at the second intersection" = U then the turn; "after the second intersection" = U U."""
-    w, m = sc.w, sc.m
-    prep = sc.at(p, PLACE_PREP, "place_prep")
-    to = w[p] in sc.g.to_place and after_verb
+    w, m = scanner.words, scanner.masks
+    prep = scanner.at(p, PLACE_PREP, "place_prep")
+    to = w[p] in scanner.grammar.to_place and after_verb
     if prep is None and not to:
         return None
     q = prep.end if prep is not None else p + 1
     if q < len(w) and m[q] & DETERMINER:
         q += 1
-    ordinal = sc.value_at(q, ORDINAL, "ordinal")
+    ordinal = scanner.value_at(q, ORDINAL, "ordinal")
     if ordinal is None:
         if prep is not None and prep.rule.value == "at" and q < len(w) and m[q] & COUNT_NOUN:
-            return sc.seg("location", p, q + 1, [], "sym.at_intersection"), q + 1
+            return scanner.seg("location", p, q + 1, [], "sym.at_intersection"), q + 1
         return None
     n, size = int(ordinal[0]), ordinal[1]
     r = q + size
@@ -78,51 +78,51 @@ def place(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
     passed = prep is not None and prep.rule.value == "past"  # "after/past the 2nd intersection" = U U
     count = n if passed else n - 1
     rule = "sym.after_nth" if passed else "sym.at_nth"
-    return sc.seg("location", p, r + 1, ["U"] * count, rule, value=count), r + 1
+    return scanner.seg("location", p, r + 1, ["U"] * count, rule, value=count), r + 1
 
 
-def count_phrase(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "past two intersections", "for three blocks", "skip two turns" = N x U."""
-    w, m, g = sc.w, sc.m, sc.g
-    prep = sc.at(p, COUNT_PREP, "count_prep")
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
+    prep = scanner.at(p, COUNT_PREP, "count_prep")
     q = prep.end if prep is not None else p
-    if prep is None and not (after_verb or sc.after_straight):
+    if prep is None and not (after_verb or scanner.after_straight):
         return None  # "two blocks" counts only after a verb: "go straight two blocks"
     det = q < len(w) and w[q] in g.count_determiner
     if det:
         q += 1
-    number = sc.value_at(q, NUMBER, "number")
+    number = scanner.value_at(q, NUMBER, "number")
     if number is not None and not (det and w[q] in g.indefinite_article):
         n, size = int(number[0]), number[1]
         r = q + size
         if r < len(w) and w[r] in g.count_more:
             r += 1
         if r < len(w) and m[r] & COUNT_NOUN:
-            return sc.seg("count", p, r + 1, ["U"] * n, "sym.count", value=n), r + 1
+            return scanner.seg("count", p, r + 1, ["U"] * n, "sym.count", value=n), r + 1
         return None
     if prep is None:
         return None
-    ordinal = sc.value_at(q, ORDINAL, "ordinal") if det else None
+    ordinal = scanner.value_at(q, ORDINAL, "ordinal") if det else None
     if ordinal is not None and q + ordinal[1] < len(w) and m[q + ordinal[1]] & COUNT_NOUN:
         n = int(ordinal[0])
         r = q + ordinal[1] + 1
-        return sc.seg("count", p, r, ["U"] * n, "sym.count_ordinal", value=n), r
+        return scanner.seg("count", p, r, ["U"] * n, "sym.count_ordinal", value=n), r
     if det and q < len(w) and m[q] & COUNT_NOUN and w[q] not in g.turn_word:
-        return sc.seg("count", p, q + 1, ["U"], "sym.count_one", value=1), q + 1
+        return scanner.seg("count", p, q + 1, ["U"], "sym.count_one", value=1), q + 1
     return None
 
 
-def distance_phrase(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def distance_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "about fifty metres", "a bit": a distance adds no symbol (it joins the phrase before it)."""
-    w, m = sc.w, sc.m
-    found = sc.at(p, DISTANCE_VAGUE, "distance_vague")
+    w, m = scanner.words, scanner.masks
+    found = scanner.at(p, DISTANCE_VAGUE, "distance_vague")
     if found is not None:
-        return sc.seg("distance", p, found.end, [], "sym.distance"), found.end
+        return scanner.seg("distance", p, found.end, [], "sym.distance"), found.end
     q = p
-    approx = sc.at(q, APPROX, "approx")
+    approx = scanner.at(q, APPROX, "approx")
     if approx is not None:
         q = approx.end
-    number = sc.value_at(q, NUMBER, "number")
+    number = scanner.value_at(q, NUMBER, "number")
     if number is None:
         if q < len(w) and m[q] & NUMERIC:
             number = (0, 1)
@@ -130,35 +130,35 @@ def distance_phrase(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
             return None
     r = q + number[1]
     if r < len(w) and m[r] & DISTANCE_UNIT:
-        return sc.seg("distance", p, r + 1, [], "sym.distance"), r + 1
+        return scanner.seg("distance", p, r + 1, [], "sym.distance"), r + 1
     return None
 
 
-def side_location(sc: SentenceScanner, p: int, after_verb: bool) -> Found:
+def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "on your left", "to the right" (not after a turn verb), "left-hand side", "the left side"."""
-    w, m, g = sc.w, sc.m, sc.g
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
     if w[p] in g.side_prep:
         q = p + 1
         if q < len(w) and m[q] & DETERMINER:
             q += 1
-        elif (slip := sc.at(q, MISHEARD_DETERMINER, "misheard_determiner")) is not None:
+        elif (slip := scanner.at(q, MISHEARD_DETERMINER, "misheard_determiner")) is not None:
             q = slip.end  # a speech-recogniser "on you're left"
         if q < len(w) and w[q] in g.side_intensifier:
             q += 1
         if q >= len(w) or not m[q] & DIRECTION:
             return None
-        end = side_tail(sc, q + 1)
+        end = side_tail(scanner, q + 1)
         if w[p] in g.to_place and after_verb and end == q + 1:
-            return sc.seg("turn", p, q + 1, [sc.direction(q)], "sym.turn_to"), q + 1
-        return sc.seg("skip", p, end, [], "sym.side"), end
+            return scanner.seg("turn", p, q + 1, [scanner.direction(q)], "sym.turn_to"), q + 1
+        return scanner.seg("skip", p, end, [], "sym.side"), end
     if m[p] & DIRECTION:
-        end = side_tail(sc, p + 1)
+        end = side_tail(scanner, p + 1)
         if end > p + 1:
-            return sc.seg("skip", p, end, [], "sym.side"), end
+            return scanner.seg("skip", p, end, [], "sym.side"), end
     return None
 
 
-def side_tail(sc: SentenceScanner, q: int) -> int:
+def side_tail(scanner: SentenceScanner, q: int) -> int:
     """Past "-hand side", "hand side", "side" after a direction word (the longest ``side_tail`` phrase)."""
-    found = sc.at(q, SIDE_TAIL, "side_tail")
+    found = scanner.at(q, SIDE_TAIL, "side_tail")
     return q if found is None else found.end

@@ -70,9 +70,6 @@ class Segment:
         )
 
 
-#: The old name of :class:`Segment` (unrelated to the realizer's units).
-Unit = Segment
-
 
 @dataclass(frozen=True, slots=True)
 class Phrase:

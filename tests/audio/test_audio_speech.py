@@ -12,7 +12,7 @@ from audio_helpers import espeak, silences, with_noise
 pytest.importorskip("pocketsphinx")
 
 from lang2sym import Symbolizer, TrustConfig  # noqa: E402
-from lang2sym.audio import AudioRequest, analyze_audio  # noqa: E402
+from lang2sym.audio import AudioRequest, analyze_audio, analyze_many  # noqa: E402
 
 TOLERANCE_S = 0.05
 
@@ -130,8 +130,7 @@ def test_symbolizer_batch_goes_on_past_a_bad_file(guidance_wav, tmp_path):
     (tmp_path / "bad.wav").write_bytes(b"RIFF not really")
     symbolizer = Symbolizer(TrustConfig(a_hes=0.25))
     results = list(
-        symbolizer.analyze_audio_many(
-            [
+        analyze_many(symbolizer, [
                 AudioRequest(path, "go straight then take the second left"),
                 tmp_path / "bad.wav",
                 AudioRequest(path, "go straight then take the second left"),
@@ -143,7 +142,7 @@ def test_symbolizer_batch_goes_on_past_a_bad_file(guidance_wav, tmp_path):
     assert results[0].confidences == [1.0, 0.25, 0.25]  # the symbolizer's own affects
     assert "bad.wav" in str(results[1])
     with pytest.raises(ValueError, match="bad.wav"):
-        list(symbolizer.analyze_audio_many([tmp_path / "bad.wav"]))
+        list(analyze_many(symbolizer, [tmp_path / "bad.wav"]))
 
 
 def test_text_guidance_record_has_no_audio_key():

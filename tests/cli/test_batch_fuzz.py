@@ -15,7 +15,7 @@ from lang2sym.cli import batch
 from lang2sym.cli.records import read_records
 
 from lang2sym import MAX_CHARS
-from lang2sym.textfile import open_text
+from lang2sym.io.textfile import open_text
 
 WORDS = ["turn", "left", "right", "go", "straight", "uh", "I think", "no", "sorry", "the", "second", "back"]
 WORDS += ["then", "and", "é", "😀", "take", "probably", "um", "twice"]

@@ -1,13 +1,13 @@
-"""lang2sym.dataset_eval.evaluate against a fake symbolizer whose answers are set per text."""
+"""lang2sym.evaluation.lang2sym_dataset.evaluate against a fake symbolizer whose answers are set per text."""
 
 from __future__ import annotations
 
 import pytest
 from dataset_fixtures import FakeSymbolizer, good_entries, write_dataset
+from lang2sym.evaluation.lang2sym_dataset import evaluate
 
 import lang2sym
 from lang2sym import datasets as ds
-from lang2sym.dataset_eval import evaluate
 
 
 def _text(entry_id: str) -> str:

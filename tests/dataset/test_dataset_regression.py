@@ -8,7 +8,8 @@ so their written figures are not a blind measure (see docs/dataset.md).
 
 import pytest
 
-from lang2sym import dataset_eval, datasets
+from lang2sym import datasets
+from lang2sym.evaluation import lang2sym_dataset
 
 FLOORS = {
     # origin: (symbols_exact, confidence_exact, task_success, tau_h_mae ceiling)
@@ -26,7 +27,7 @@ def test_split():
 def test_test_split_figures_do_not_drop(test_split, symbolizer, origin):
     symbols, confidence, task, mae = FLOORS[origin]
     rows = test_split[test_split["origin"] == origin]
-    result = dataset_eval.evaluate(rows, symbolizer)
+    result = lang2sym_dataset.evaluate(rows, symbolizer)
     assert result["n"] == len(rows) > 100
     assert result["symbols_exact"] >= symbols
     assert result["confidence_exact"] >= confidence

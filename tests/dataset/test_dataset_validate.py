@@ -9,7 +9,7 @@ import pytest
 from dataset_fixtures import GRID, SPLITS, by_id, good_entries, write_dataset
 
 from lang2sym import datasets as ds
-from lang2sym.trust import TrustConfig
+from lang2sym.trust import TrustConfig, expected_confidence, tau_h_of
 
 
 def test_good_fixture_has_no_problem(tmp_path):
@@ -217,5 +217,5 @@ def test_missing_path_is_an_error(tmp_path):
     ],
 )
 def test_worked_examples(n, cues, confidence, tau_h):
-    assert ds.expected_confidence(n, cues) == confidence
-    assert ds.tau_h_of(confidence) == tau_h
+    assert expected_confidence(n, cues) == confidence
+    assert tau_h_of(confidence) == tau_h

@@ -223,11 +223,11 @@ def test_pause_threshold_boundary(mark, min_pause_s, counts):
 def test_pause_threshold_of_the_component_factory():
     import spacy
 
-    import lang2sym.components  # noqa: F401
+    import lang2sym.pipeline.components  # noqa: F401
 
     nlp = spacy.blank("en")
     nlp.add_pipe("lang2sym_hesitation", config={"trust": {"min_pause_s": 0.3}})
-    kinds = [h.kind for h in nlp("go <pause .3> left <pause .29> now")._.l2s_hesitations]
+    kinds = [h.category for h in nlp("go <pause .3> left <pause .29> now")._.l2s_hesitations]
     assert kinds == ["pause"]
 
 
@@ -337,7 +337,7 @@ def test_cut_off_word_alone(symbolizer):
 )
 def test_a_hedge_inside_a_matched_hedge_is_not_another_cue(nlp, text, cue):
     doc = nlp(text)
-    assert [doc[h.start : h.end].text for h in doc._.l2s_hedges] == [cue]
+    assert [doc[h.start : h.end].text for h in doc._.l2s_scope_cues] == [cue]
 
 
 # -- "I mean": an editing term, unless "mean" is the verb with its own object -------------------------

@@ -35,7 +35,7 @@ def test_setup_compiles_the_modules_the_engine_lists():
 def test_the_test_command_runs_the_compiled_engine(symbolizer):
     """``make test`` installs the compiled engine; a run with LANG2SYM_PURE=1 must get the pure one."""
     symbolizer("go left")
-    from lang2sym.features import DOC_READER
+    from lang2sym.pipeline.features import DOC_READER
 
     if os.environ.get("LANG2SYM_PURE", "0") not in ("", "0"):
         assert (_engine.ENGINE, _engine.loaded_compiled(), DOC_READER) == ("pure", [], None)
@@ -44,7 +44,7 @@ def test_the_test_command_runs_the_compiled_engine(symbolizer):
     assert _engine.ENGINE == "compiled", why
     assert _engine.loaded_compiled() == list(_engine.COMPILED)
     assert _engine.unusable() is None
-    assert DOC_READER is not None, "lang2sym._doc_arrays is missing or was built for another spaCy"
+    assert DOC_READER is not None, "lang2sym.pipeline._doc_arrays is missing or was built for another spaCy"
 
 
 def test_the_pure_engine_gives_the_same_answers(symbolizer):
@@ -107,7 +107,8 @@ def test_a_compiled_file_left_from_an_earlier_build_turns_the_whole_engine_pure(
 def test_a_cython_helper_is_not_a_leftover(tmp_path):
     package = _fake_package(tmp_path)
     for helper in _engine.HELPERS:
-        (package / (helper + SUFFIX)).write_bytes(b"")
+        path = package.joinpath(*helper.split("."))
+        path.with_name(path.name + SUFFIX).write_bytes(b"")
     assert _engine.unusable(package) is None
 
 
@@ -117,13 +118,13 @@ def test_setup_removes_the_files_of_earlier_builds(tmp_path):
     (tmp_path / "0db4adb031372b215554__mypyc.cpython-311-x86_64-linux-gnu.so").write_bytes(b"")
     remove(tmp_path)
     assert not [p for p in tmp_path.rglob("*") if ".so" in p.name or p.suffix == ".pyd"]
-    assert _engine.source("lexicon", package).is_file()
+    assert _engine.source("rules.lexicon", package).is_file()
 
 
 def test_an_installed_package_is_not_judged_by_file_times(tmp_path):
     package = _fake_package(tmp_path)
     (tmp_path / "pyproject.toml").unlink()
-    os.utime(_engine.source("lexicon", package))
+    os.utime(_engine.source("rules.lexicon", package))
     assert _engine.unusable(package) is None
 
 
@@ -150,7 +151,7 @@ def test_a_stale_engine_warns_and_runs_pure(tmp_path):
         "import warnings, os, sys\n"
         "from pathlib import Path\n"
         "import lang2sym._engine as e\n"
-        "e.unusable = lambda package=None: 'lang2sym/lexicon.py changed after it was compiled'\n"
+        "e.unusable = lambda package=None: 'lang2sym/rules/lexicon.py changed after it was compiled'\n"
         "with warnings.catch_warnings(record=True) as seen:\n"
         "    warnings.simplefilter('always')\n"
         "    assert e._choose() == 'pure'\n"
@@ -160,7 +161,8 @@ def test_a_stale_engine_warns_and_runs_pure(tmp_path):
         "assert not e.loaded_compiled(), e.loaded_compiled()\n"
     )
     child = _run_without_pure(script)
-    assert "lang2sym/lexicon.py changed after it was compiled; running the pure-Python engine" in child.stdout
+    expected = "lang2sym/rules/lexicon.py changed after it was compiled; running the pure-Python engine"
+    assert expected in child.stdout
 
 
 def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
@@ -169,7 +171,8 @@ def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
     doc.to_array), and the answers are right either way."""
     script = (
         "import spacy\n"
-        "from lang2sym import _engine, features, symbolize\n"
+        "from lang2sym import _engine, symbolize\n"
+        "from lang2sym.pipeline import features\n"
         "reader = features.DOC_READER\n"
         "assert reader is None or reader.SPACY_VERSION == spacy.__version__, (reader, spacy.__version__)\n"
         "assert symbolize('take the second left, um, then right').directions == ['U', 'L', 'R']\n"
@@ -177,16 +180,16 @@ def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
     )
     engine, used = _run_without_pure(script).stdout.split()
     if _engine.ENGINE == "compiled":  # this process runs as the child does: the same reader
-        from lang2sym.features import DOC_READER
+        from lang2sym.pipeline.features import DOC_READER
 
         assert (engine, used) == ("compiled", str(DOC_READER is not None))
 
 
 def test_frozen_records_survive_pickling(symbolizer):
     """spaCy's n_process pickles Docs with their Guidance; a compiled frozen dataclass needs __reduce__."""
-    from lang2sym.categories import SCOPE_DEFAULTS
-    from lang2sym.extensions import FIELDS, GUIDANCE
-    from lang2sym.rules import RuleSet
+    from lang2sym.pipeline.extensions import FIELDS, GUIDANCE
+    from lang2sym.rules.categories import SCOPE_DEFAULTS
+    from lang2sym.rules.ruleset import RuleSet
 
     g = symbolizer("go straight and, uh, I think it's the second left")
     rule = next(iter(RuleSet.default()))
@@ -212,7 +215,7 @@ def _module_trees():
 
 
 #: Module globals that are set later, so cannot be Final: spaCy's sentence characters, read on first use.
-_SET_LATER = {"lexicon._SENTENCE_CHARS"}
+_SET_LATER = {"rules.lexicon._SENTENCE_CHARS"}
 
 
 def test_compiled_module_constants_are_final():
@@ -234,7 +237,7 @@ def test_compiled_module_constants_are_final():
 
 
 #: Dataclasses of compiled modules made only when rules load, where a generated __init__ costs nothing.
-_LOAD_TIME_RECORDS = {"rules.Rule", "extensions.DocField"}
+_LOAD_TIME_RECORDS = {"rules.ruleset.Rule", "pipeline.extensions.DocField"}
 
 
 def test_compiled_dataclasses_write_out_their_init():

@@ -275,7 +275,8 @@ def test_a_long_text_with_many_cues(symbolizer):
 
 
 def test_write_page_replaces_a_file_and_writes_through_a_symlink(tmp_path, symbolizer):
-    # lang2sym.io.atomic_write does the work (tested in test_io.py); here: the page goes through it whole
+    # lang2sym.io.atomic.atomic_write does the work (tested in test_io.py); here: the page goes through it
+    # whole
     g = symbolizer("turn left")
     target = tmp_path / "page.html"
     target.write_text("old")

@@ -1,4 +1,5 @@
-"""lang2sym.io.atomic_write: regular files replaced atomically, special files and symlinks written through."""
+"""lang2sym.io.atomic.atomic_write: regular files replaced atomically, special files and symlinks written
+through."""
 
 import os
 import signal
@@ -8,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from lang2sym.io import Terminated, atomic_write
+from lang2sym.io.atomic import Terminated, atomic_write
 
 
 def leftovers(directory: Path) -> list[str]:
@@ -124,7 +125,7 @@ def test_dev_stdout_appends_where_the_shell_appends(tmp_path):
     log = tmp_path / "log.jsonl"
     log.write_text("earlier\n")
     code = (
-        "from lang2sym.io import atomic_write\n"
+        "from lang2sym.io.atomic import atomic_write\n"
         "with atomic_write('/dev/stdout') as out:\n"
         "    out.write('later\\n')"
     )
@@ -138,7 +139,7 @@ def test_save_figure_writes_the_format_of_the_suffix_atomically(tmp_path):
     pytest.importorskip("matplotlib")  # the plot extra
     from matplotlib.figure import Figure
 
-    from lang2sym.io import save_figure
+    from lang2sym.io.atomic import save_figure
 
     figure = Figure(figsize=(2, 2))
     figure.add_subplot().plot([0, 1], [1, 0])

@@ -66,7 +66,7 @@ def test_plain_install_loads_data_and_symbolizes(wheel, tmp_path):
         "import lang2sym, sys; from lang2sym import _engine, datasets, symbolize; "
         "assert lang2sym.__file__.startswith(sys.argv[1]), lang2sym.__file__; "
         "assert _engine.ENGINE == 'compiled', _engine.unusable(); "
-        "from lang2sym.features import DOC_READER; assert DOC_READER is not None; "
+        "from lang2sym.pipeline.features import DOC_READER; assert DOC_READER is not None; "
         "df = datasets.load(); plan = datasets.load_floorplan('school'); "
         "from lang2sym.realizer import realize; realize(['U', 'L'], rng=1); "
         "print(len(df), len(datasets.floorplan_names()), symbolize('take the second left').directions)"

@@ -1,13 +1,12 @@
-"""The public surface a refactor must keep, recorded before the house-layout refactor (issue 8): every public
-name at its import path, the parameters of the main functions, and the CLI's commands, arguments and options.
-
-A name may move to another module, but its old path keeps working; the CLI may gain commands and options,
-never lose one.
+"""The public surface a refactor must keep: every public name at its import path (where it is defined, or
+the package's face that exports it), the parameters of the main functions, and the CLI's commands, arguments
+and options. The CLI may gain commands and options, never lose one.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import inspect
 
 import pytest
@@ -15,16 +14,16 @@ import typer
 from lang2sym.cli.app import app
 from typer.testing import CliRunner
 
-#: module -> the public names importable from it (outside the engine, which has its own issue)
+#: module -> the public names importable from it
 PUBLIC = {
-    "lang2sym.realizer": "CuePlan PHENOMENA Realization VOICES realize",
+    "lang2sym.realizer": "CuePlan Realization VOICES realize",
     "lang2sym.datasets": (
-        "CUE_TYPES DatasetError FIELDS OPTIONAL_FIELDS ORIGINS PHENOMENA Problem SPLITS STYLES data_root "
-        "entry_count expected_confidence floorplan_names iter_entries load load_floorplan stats tau_h_of "
-        "validate"
+        "DatasetError FIELDS OPTIONAL_FIELDS ORIGINS PHENOMENA Problem SPLITS STYLES data_root entry_count "
+        "floorplan_names iter_entries load load_floorplan stats validate"
     ),
-    "lang2sym.dataset_eval": "CONFIDENCE_TOLERANCE evaluate",
+    "lang2sym.datasets.datasheet": "BEGIN END RARE_TAGS composition generated_block rewrite",
     "lang2sym.evaluation": "CorpusError ENV_VAR corpus_files eval_dir read_jsonl",
+    "lang2sym.evaluation.lang2sym_dataset": "evaluate",
     "lang2sym.evaluation.ami": (
         "AMIReport CORRECTION_TYPES DEFAULT Error Item KINDS PATTERN adjacent_repeats dm_spans evaluate "
         "gold_spans load predicted_spans"
@@ -38,17 +37,24 @@ PUBLIC = {
     "lang2sym.floorplan": (
         "ExecutionError FloorPlan FloorPlanError HEADINGS Route SYMBOLS map_to_symbols relative_symbol turn"
     ),
-    "lang2sym.trust": "CUE_CATEGORY TrustConfig symbol_confidence tau_h",
-    "lang2sym.config": "CUE_CATEGORY TrustConfig",
-    "lang2sym.io": "Terminated atomic_write replaced_atomically",
-    "lang2sym.jsonl": "file_lines json_error json_objects split_lines",
-    "lang2sym.textfile": "CHUNK TextFile TextFileError open_text",
-    "lang2sym.datasheet": "BEGIN END RARE_TAGS composition generated_block rewrite",
+    "lang2sym.trust": (
+        "CONFIDENCE_TOLERANCE CUE_CATEGORY CUE_TYPES TrustConfig expected_confidence symbol_confidence tau_h "
+        "tau_h_of"
+    ),
+    "lang2sym.io.atomic": "Terminated atomic_write replaced_atomically save_figure",
+    "lang2sym.io.jsonl": "file_lines json_error json_objects split_lines",
+    "lang2sym.io.textfile": "CHUNK TextFile TextFileError open_text",
     "lang2sym.frame": "OUTPUT_COLUMNS cached_symbolizer symbolize_frame symbolize_meta",
     "lang2sym.html_view": "AFFECT_NAMES CSS LEGEND confidence_class number render_page write_page",
-    "lang2sym.guidance": "Cue Guidance Landmark Symbol",
-    # the lazy exports of the package root that do not belong to the engine
-    "lang2sym": "Cue FloorPlan Guidance Landmark Symbol analyze_audio",
+    "lang2sym.guidance": "AudioInfo Cue Guidance Landmark Pause Symbol WordTiming",
+    "lang2sym.pipeline.api": "MAX_CHARS Symbolizer WorkerPool build_pipeline check_text symbolize",
+    "lang2sym.rules.ruleset": "Rule RuleError RuleSet parse_lines read_rules",
+    "lang2sym.audio": "AudioError AudioRequest analyze_audio analyze_many",
+    # the lazy exports of the package root
+    "lang2sym": (
+        "Cue FloorPlan Guidance Landmark MAX_CHARS Rule RuleError RuleSet Symbol Symbolizer TrustConfig "
+        "analyze_audio build_pipeline symbolize"
+    ),
 }
 
 #: function path -> its parameters, in order
@@ -61,29 +67,14 @@ SIGNATURES = {
     "lang2sym.datasets.load_floorplan": "name path",
     "lang2sym.datasets.validate": "path config",
     "lang2sym.datasets.stats": "df",
-    "lang2sym.datasets.expected_confidence": "n_symbols cues config",
-    "lang2sym.datasets.tau_h_of": "confidence",
-    "lang2sym.dataset_eval.evaluate": "df symbolizer path",
+    "lang2sym.trust.expected_confidence": "n_symbols cues config",
+    "lang2sym.trust.tau_h_of": "confidence",
+    "lang2sym.evaluation.lang2sym_dataset.evaluate": "df symbolizer path",
     "lang2sym.trust.symbol_confidence": "cue_types config",
     "lang2sym.trust.tau_h": "confidences",
-    "lang2sym.io.atomic_write": "path mode encoding newline",
-}
-
-#: old path -> the new home of a name that moved (the old path re-exports the same object)
-MOVED = {
-    "lang2sym.datasets.expected_confidence": "lang2sym.trust.expected_confidence",
-    "lang2sym.datasets.tau_h_of": "lang2sym.trust.tau_h_of",
-    "lang2sym.datasets.CUE_TYPES": "lang2sym.trust.CUE_TYPES",
-    "lang2sym.dataset_eval.CONFIDENCE_TOLERANCE": "lang2sym.trust.CONFIDENCE_TOLERANCE",
-    "lang2sym.dataset_eval.evaluate": "lang2sym.evaluation.lang2sym_dataset.evaluate",
-    "lang2sym.datasets.load": "lang2sym.datasets.reading.load",
-    "lang2sym.datasets.validate": "lang2sym.datasets.validation.validate",
-    "lang2sym.datasets.stats": "lang2sym.datasets.statistics.stats",
-    "lang2sym.datasets.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
-    "lang2sym.realizer.PHENOMENA": "lang2sym.datasets.schema.PHENOMENA",
-    "lang2sym.config.TrustConfig": "lang2sym.trust.TrustConfig",
-    "lang2sym.config.CUE_CATEGORY": "lang2sym.trust.CUE_CATEGORY",
-    "lang2sym.TrustConfig": "lang2sym.trust.TrustConfig",
+    "lang2sym.io.atomic.atomic_write": "path mode encoding newline",
+    "lang2sym.audio.analyze_many": "symbolizer requests errors",
+    "lang2sym.symbolize": "text config",
 }
 
 #: command -> its arguments and options (as typed on the command line)
@@ -132,17 +123,32 @@ def test_public_name_is_importable_by_its_path(module, name):
 def test_lazy_exports_are_listed():
     import lang2sym
 
-    assert set(PUBLIC["lang2sym"].split()) <= set(lang2sym.__all__)
+    assert set(PUBLIC["lang2sym"].split()) == set(lang2sym.__all__)
+
+
+@pytest.mark.parametrize(
+    "old",
+    [
+        "lang2sym.config",
+        "lang2sym.dataset_eval",
+        "lang2sym.pipeline.components.SymbolizerPipe",
+        "lang2sym.symbolizer.segments.Unit",
+        "lang2sym.datasets.tau_h_of",
+        "lang2sym.realizer.PHENOMENA",
+    ],
+)
+def test_the_old_paths_are_gone(old):
+    """0.1.0 has had no release, so no name keeps a second, old path."""
+    module, _, name = old.rpartition(".")
+    if module == "lang2sym":  # a whole module
+        assert importlib.util.find_spec(old) is None
+    else:
+        assert not hasattr(importlib.import_module(module), name)
 
 
 @pytest.mark.parametrize("path", list(SIGNATURES))
 def test_function_keeps_its_parameters(path):
     assert list(inspect.signature(_resolve(path)).parameters) == SIGNATURES[path].split()
-
-
-@pytest.mark.parametrize("old, new", list(MOVED.items()))
-def test_moved_name_is_the_same_object_at_its_old_path(old, new):
-    assert _resolve(old) is _resolve(new)
 
 
 def test_cue_types_are_the_cue_categories():

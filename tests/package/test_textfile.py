@@ -1,4 +1,4 @@
-"""lang2sym.textfile (whole-file check before reading) and lang2sym.jsonl (lines end at \\n only)."""
+"""lang2sym.io.textfile (whole-file check before reading) and lang2sym.io.jsonl (lines end at \\n only)."""
 
 import codecs
 import io
@@ -8,9 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from lang2sym import jsonl, textfile
-from lang2sym.jsonl import file_lines, json_error, split_lines
-from lang2sym.textfile import TextFileError, open_text
+from lang2sym.io import jsonl, textfile
+from lang2sym.io.jsonl import file_lines, json_error, split_lines
+from lang2sym.io.textfile import TextFileError, open_text
 
 # Characters that are valid text: no surrogates, no NUL; line breaks of every kind on purpose.
 CHARS = st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00") | st.sampled_from(

@@ -3,9 +3,9 @@
 import pytest
 import spacy
 
-import lang2sym.components  # noqa: F401  (registers the factories)
-from lang2sym.components import PIPE_NAMES
-from lang2sym.lexicon import PUNCT, SPACE
+import lang2sym.pipeline.components  # noqa: F401  (registers the factories)
+from lang2sym.pipeline.components import PIPE_NAMES
+from lang2sym.rules.lexicon import PUNCT, SPACE
 
 
 def test_factories_are_registered():
@@ -21,7 +21,7 @@ def test_on_blank_english_with_a_sentencizer():
     doc = nlp("Go straight and err take the second left")
     g = doc._.l2s_guidance
     assert g.directions == ["U", "U", "L"]
-    assert [h.kind for h in doc._.l2s_hesitations] == ["filler"]
+    assert [h.category for h in doc._.l2s_hesitations] == ["filler"]
     assert doc._.l2s_repairs == []
 
 
@@ -67,8 +67,8 @@ def test_pipeline_to_disk_and_back(tmp_path, nlp):
 
 
 def test_fast_phrase_split_agrees_with_the_tokenizer():
-    from lang2sym.components import _phrase_tokenizer
-    from lang2sym.rules import RuleSet
+    from lang2sym.pipeline.components import _phrase_tokenizer
+    from lang2sym.rules.ruleset import RuleSet
 
     nlp = spacy.blank("en")
     fast = _phrase_tokenizer(nlp)
@@ -82,7 +82,7 @@ def test_fast_phrase_split_agrees_with_the_tokenizer():
 
 
 def test_token_view_matches_the_tokens(nlp):
-    from lang2sym.features import features
+    from lang2sym.pipeline.features import features
 
     lexicon = nlp.get_pipe("lang2sym_symbolizer").lexicon
     for text in [

@@ -4,8 +4,8 @@ the grammar are lexicon categories that a rule file can change."""
 import pytest
 
 from lang2sym import RuleError, RuleSet, Symbolizer
-from lang2sym.categories import SCOPE_DEFAULTS, WORD_SETS, Scope
-from lang2sym.rules import Rule
+from lang2sym.rules.categories import SCOPE_DEFAULTS, WORD_SETS, Scope
+from lang2sym.rules.ruleset import Rule
 
 
 def changed(rule_id: str, **keys) -> Symbolizer:

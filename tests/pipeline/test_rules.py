@@ -5,7 +5,7 @@ import json
 import pytest
 
 from lang2sym import RuleError, RuleSet, Symbolizer
-from lang2sym.rules import Rule
+from lang2sym.rules.ruleset import Rule
 
 
 def write(tmp_path, *lines, name="rules.jsonl"):

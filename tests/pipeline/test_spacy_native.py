@@ -13,10 +13,10 @@ from golden_outputs import CORPORA, EVAL, golden_record, load, own_inputs
 from spacy import displacy
 from spacy.training import Example
 
-import lang2sym.components  # noqa: F401  (registers the factories)
+import lang2sym.pipeline.components  # noqa: F401  (registers the factories)
 from lang2sym import RuleSet, Symbolizer, TrustConfig
-from lang2sym.components import PIPE_NAMES
-from lang2sym.pipeline import build_pipeline
+from lang2sym.pipeline.api import build_pipeline
+from lang2sym.pipeline.components import PIPE_NAMES
 
 # What the fresh process runs: spaCy only (lang2sym arrives through the entry points of the saved config).
 LOAD_AND_SYMBOLIZE = """
@@ -105,7 +105,7 @@ def test_bytes_round_trip():
     rules = RuleSet.default()
     rules.remove("unc.probably")
     nlp = build_pipeline(rules=rules)
-    again = spacy.blank("en", config=lang2sym.tokenizer.CONFIG)
+    again = spacy.blank("en", config=lang2sym.pipeline.tokenizer.CONFIG)
     for name in PIPE_NAMES:
         again.add_pipe(name)
     again.from_bytes(nlp.to_bytes())

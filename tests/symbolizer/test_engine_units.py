@@ -10,15 +10,15 @@ import spacy
 from golden_outputs import golden_record, load, own_inputs
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 
-from lang2sym import extensions
+from lang2sym.pipeline import extensions
 from lang2sym.disfluency.base import RawCue, covered, word_indices
 from lang2sym.disfluency.repair_context import RepairContext, RepairWords, next_same
 from lang2sym.disfluency.repair_cutoff import cutoffs
 from lang2sym.disfluency.repair_repetition import repetitions
 from lang2sym.disfluency.repair_rough_copy import rough_copies
 from lang2sym.disfluency.repair_terms import editing_term_repairs
-from lang2sym.features import TokenFeatures, features
-from lang2sym.lexicon import BIT, PUNCT, WH
+from lang2sym.pipeline.features import TokenFeatures, features
+from lang2sym.rules.lexicon import BIT, PUNCT, WH
 from lang2sym.symbolizer import passes
 from lang2sym.symbolizer.assemble import Assembler
 from lang2sym.symbolizer.classes import GrammarWords
@@ -69,8 +69,9 @@ def test_fields_are_registered_and_get_put_use_the_slot_of_doc_underscore():
     assert doc._.l2s_hesitations == ["x"]
     doc._.l2s_repairs = ["y"]
     assert extensions.get(doc, extensions.REPAIRS) == ["y"]
-    doc._.l2s_hedges = ["z"]  # the old name of l2s_scope_cues
-    assert extensions.get(doc, extensions.SCOPE_CUES) == ["z"] and doc._.l2s_scope_cues == ["z"]
+    doc._.l2s_scope_cues = ["z"]
+    assert extensions.get(doc, extensions.SCOPE_CUES) == ["z"]
+    assert not spacy.tokens.Doc.has_extension("l2s_hedges")  # the old name is gone
 
 
 def _reads(doc):
@@ -82,7 +83,7 @@ def test_the_doc_reads_are_spacys(nlp):
     through doc.to_array) is what spaCy's own calls give: on the dataset's texts, with and without
     sentences, with sentence starts set by hand, and on Docs of 0 and 1 tokens."""
     from lang2sym import datasets
-    from lang2sym.features import doc_columns, has_sentences
+    from lang2sym.pipeline.features import doc_columns, has_sentences
 
     sentencizer = spacy.blank("en")
     sentencizer.add_pipe("sentencizer")

@@ -2,9 +2,9 @@
 
 import spacy
 
-import lang2sym.components  # noqa: F401  (registers lang2sym.Tokenizer.v1)
+import lang2sym.pipeline.components  # noqa: F401  (registers lang2sym.Tokenizer.v1)
 from lang2sym.datasets import iter_entries
-from lang2sym.tokenizer import MAX_RUN, RunCuttingTokenizer
+from lang2sym.pipeline.tokenizer import MAX_RUN, RunCuttingTokenizer
 
 
 class _Spy:

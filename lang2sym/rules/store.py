@@ -13,9 +13,9 @@ import json
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
-from .io import atomic_write
+from ..io.atomic import atomic_write
 from .lexicon import Lexicon
-from .rules import Rule, RuleError, RuleSet, parse_lines
+from .ruleset import Rule, RuleError, RuleSet, parse_lines
 
 RULES_FILE = "rules.jsonl"
 POINTER_FILE = "rules.json"

@@ -3,9 +3,10 @@ lang2sym also declares them as ``spacy_factories`` entry points, so ``spacy.load
 
 Each works on ``spacy.blank("en")`` and inside any pipeline, with the same results: sentence-scoped rules use
 the Doc's sentences, or, on a Doc without any, those of spaCy's default sentencizer
-(:mod:`lang2sym.features`).
-What they read and write on the Doc is declared in :mod:`lang2sym.extensions`. The rules are component data,
-shared by the lang2sym components of a pipeline (:mod:`lang2sym.rule_store`): the shipped ones unless
+(:mod:`lang2sym.pipeline.features`).
+What they read and write on the Doc is declared in :mod:`lang2sym.pipeline.extensions`. The rules are
+component data, shared by the lang2sym components of a pipeline (:mod:`lang2sym.rules.store`): the shipped
+ones unless
 ``initialize(rules=...)``, ``add_rules``, ``remove_rule`` or ``use_rules`` say otherwise, saved once by
 ``nlp.to_disk``. The affect values travel through the config whole, as ``trust = {"@misc":
 "lang2sym.TrustConfig.v1", ...}``.
@@ -20,16 +21,16 @@ from spacy.language import Language
 from spacy.scorer import Scorer
 from spacy.util import registry
 
+from ..disfluency.hesitation import HesitationDetector
+from ..disfluency.repair import RepairDetector
+from ..disfluency.uncertainty import UncertaintyDetector
+from ..rules.lexicon import Lexicon
+from ..rules.ruleset import Rule, RuleSet
+from ..rules.store import RuleStore, store_of
+from ..symbolizer.component import GuidanceBuilder
+from ..trust import TrustConfig
 from . import extensions
-from .disfluency.hesitation import HesitationDetector
-from .disfluency.repair import RepairDetector
-from .disfluency.uncertainty import UncertaintyDetector
-from .lexicon import Lexicon
-from .rule_store import RuleStore, store_of
-from .rules import Rule, RuleSet
-from .symbolizer.component import GuidanceBuilder
 from .tokenizer import create_tokenizer  # noqa: F401  (registers lang2sym.Tokenizer.v1)
-from .trust import TrustConfig
 
 extensions.register()
 PIPE_NAMES = ("lang2sym_hesitation", "lang2sym_repair", "lang2sym_uncertainty", "lang2sym_symbolizer")
@@ -205,10 +206,6 @@ class SymbolizerComponent(RuleComponent):
                 )
             )
         return scores
-
-
-#: The old name of :class:`SymbolizerComponent`.
-SymbolizerPipe = SymbolizerComponent
 
 
 @Language.factory("lang2sym_hesitation", default_config=_DEFAULT_TRUST)

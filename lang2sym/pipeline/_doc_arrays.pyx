@@ -3,7 +3,7 @@
 
 ``doc.to_array([ORTH, SPACY, IDX, SENT_START]).T.tolist()`` and ``doc.has_annotation("SENT_START")`` cost a
 fixed few microseconds a call in numpy and argument handling, which was 9% of the whole pipeline's time. The
-struct layout comes from the spaCy this was built against (``SPACY_VERSION``), so :mod:`lang2sym.features`
+struct layout comes from the spaCy this was built against (``SPACY_VERSION``), so :mod:`lang2sym.pipeline.features`
 uses these functions only when that is the spaCy that runs, and ``doc.to_array`` otherwise.
 """
 

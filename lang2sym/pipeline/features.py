@@ -2,10 +2,10 @@
 
 Making a spaCy Token object costs more than most rule lookups, and every component reads the same few things
 of each token, so the first component to ask reads the Doc's arrays once (the word, its trailing space, its
-offset, its sentence start: from spaCy's structs through :mod:`lang2sym._doc_arrays` when it was built for
-this spaCy, else ``doc.to_array``) and looks each word up once in the lexicon's memo of
-``(text, norm, mask, heads)`` (:meth:`lang2sym.lexicon.Lexicon.token`). The result is kept on the Doc
-(``doc._.l2s_features``, see :mod:`lang2sym.extensions`).
+offset, its sentence start: from spaCy's structs through :mod:`lang2sym.pipeline._doc_arrays` when it was
+built for this spaCy, else ``doc.to_array``) and looks each word up once in the lexicon's memo of
+``(text, norm, mask, heads)`` (:meth:`lang2sym.rules.lexicon.Lexicon.token`). The result is kept on the Doc
+(``doc._.l2s_features``, see :mod:`lang2sym.pipeline.extensions`).
 
 Sentence boundaries come from the Doc (a sentencizer, a parser). A Doc without any gets the ones spaCy's
 default sentencizer would set, for the components' own use (the Doc is left as it is), so the components give
@@ -20,15 +20,17 @@ from spacy.about import __version__ as spacy_version
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 from spacy.tokens import Doc
 
-from . import _engine, extensions
-from .lexicon import PUNCT, SENT_CHAR, Lexicon
+from .. import _engine
+from ..rules.lexicon import PUNCT, SENT_CHAR, Lexicon
+from . import extensions
 
 _ATTRS: Final = [ORTH, SPACY, IDX, SENT_START]
 
 
 def _struct_reader() -> Any:
-    """:mod:`lang2sym._doc_arrays` when the compiled engine runs and that helper was built against the spaCy
-    that runs (it reads spaCy's C structs, whose layout is the build's); else None: ``doc.to_array``."""
+    """:mod:`lang2sym.pipeline._doc_arrays` when the compiled engine runs and that helper was built against
+    the spaCy that runs (it reads spaCy's C structs, whose layout is the build's); else None:
+    ``doc.to_array``."""
     if _engine.ENGINE != "compiled":
         return None
     try:
@@ -58,8 +60,9 @@ def has_sentences(doc: Doc) -> bool:
 
 
 class TokenFeatures:
-    """Per-token texts, normalised texts, masks (rule categories and flags, see :mod:`lang2sym.lexicon`),
-    trailing spaces, character offsets and sentence starts of one Doc, as plain lists."""
+    """Per-token texts, normalised texts, masks (rule categories and flags, see
+    :mod:`lang2sym.rules.lexicon`), trailing spaces, character offsets and sentence starts of one Doc, as
+    plain lists."""
 
     __slots__ = (
         "text",

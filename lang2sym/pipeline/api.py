@@ -10,10 +10,10 @@ from functools import lru_cache
 from itertools import islice
 from pathlib import Path
 
+from ..guidance import Guidance
+from ..rules.ruleset import RuleSet
+from ..trust import TrustConfig
 from ._spacy import import_spacy
-from .guidance import Guidance
-from .rules import RuleSet
-from .trust import TrustConfig
 
 #: Longest text accepted, in characters. Guidance is a few sentences; a longer text is almost surely a whole
 #: transcript pasted by mistake, and refusing it keeps batch jobs from stalling on it.
@@ -24,12 +24,13 @@ _SURROGATE = re.compile("[\ud800-\udfff]")
 
 def build_pipeline(config: TrustConfig | None = None, rules: RuleSet | str | Path | None = None):
     """A ``spacy.blank("en")`` pipeline with the four lang2sym components; its tokenizer cuts runs of over
-    50 characters without whitespace first (:mod:`lang2sym.tokenizer`). ``rules``: a :class:`RuleSet` or a
-    JSONL file or directory of rules (default: the shipped ones).
+    50 characters without whitespace first (:mod:`lang2sym.pipeline.tokenizer`). ``rules``: a :class:`RuleSet`
+    or a JSONL file or directory of rules (default: the shipped ones).
 
     There is no sentencizer: the components split sentences themselves exactly as spaCy's default
-    sentencizer would (:mod:`lang2sym.features`), without writing them on the Doc, at a fraction of its cost.
-    Add one (``nlp.add_pipe("sentencizer", first=True)``) to have ``doc.sents``; the results stay the same."""
+    sentencizer would (:mod:`lang2sym.pipeline.features`), without writing them on the Doc, at a fraction of
+    its cost. Add one (``nlp.add_pipe("sentencizer", first=True)``) to have ``doc.sents``; the results stay
+    the same."""
     spacy = import_spacy()
     from . import components, tokenizer
 
@@ -63,9 +64,9 @@ def check_text(text: object) -> str:
 class Symbolizer:
     """Turns guidance text into :class:`~lang2sym.guidance.Guidance`.
 
-    ``config`` sets the affect values; ``rules`` is a :class:`~lang2sym.rules.RuleSet` or a path to a JSONL
-    rule file or directory (default: the shipped rules). ``self.nlp`` is the spaCy pipeline: a Doc it makes
-    also has the cues and phrases as ``doc.spans``, which this class's own calls leave out (they return
+    ``config`` sets the affect values; ``rules`` is a :class:`~lang2sym.rules.ruleset.RuleSet` or a path to a
+    JSONL rule file or directory (default: the shipped rules). ``self.nlp`` is the spaCy pipeline: a Doc it
+    makes also has the cues and phrases as ``doc.spans``, which this class's own calls leave out (they return
     only the Guidance, which is the same either way).
     """
 
@@ -106,17 +107,6 @@ class Symbolizer:
             n_process, initializer=_init_worker, initargs=(self.config, self.rules)
         ) as pool:
             yield WorkerPool(self, pool, n_process)
-
-    def analyze_audio_many(self, requests: Iterable, errors: str = "raise") -> Iterator:
-        """Analyse recordings in order with this symbolizer's config (affects and ``min_pause_s``).
-
-        ``requests`` are paths, ``(samples, sample_rate)`` pairs or :class:`lang2sym.audio.AudioRequest`
-        (a recording with its transcript or word timings). ``errors="return"`` yields an
-        :class:`~lang2sym.audio.AudioError` in a bad recording's place instead of raising. See docs/audio.md.
-        """
-        from .audio import analyze_many
-
-        return analyze_many(self, requests, errors)
 
 
 class WorkerPool:

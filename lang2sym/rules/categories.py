@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Final
 
-from .frozen import reduce_frozen
+from ..frozen import reduce_frozen
 
 #: Categories read by the disfluency detectors.
 CUE_CATEGORIES: Final = {

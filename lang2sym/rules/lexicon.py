@@ -12,8 +12,8 @@ from collections import defaultdict
 from collections.abc import Callable, Sequence
 from typing import Final
 
-from .categories import WORD_SETS
-from .rules import CATEGORIES, Rule, RuleSet
+from .categories import CATEGORIES, WORD_SETS
+from .ruleset import Rule, RuleSet
 
 _APOSTROPHES: Final = str.maketrans({"\u2019": "'", "\u2018": "'", "\u02bc": "'", "`": "'"})
 
@@ -168,7 +168,7 @@ class Lexicon:
         return text, word, mask, self._heads.get(word, 0)
 
     def words(self, category: str) -> frozenset[str]:
-        """The words of a one-word category (see :data:`lang2sym.categories.WORD_SETS`), normalised."""
+        """The words of a one-word category (see :data:`lang2sym.rules.categories.WORD_SETS`), normalised."""
         return frozenset(self._word_sets[category])
 
     def first_categories(self, word: str) -> int:

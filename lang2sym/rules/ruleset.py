@@ -8,8 +8,8 @@ One rule a line::
 
 ``words`` are phrases matched on lower-cased tokens; ``regex`` matches one lower-cased token. A cue rule may
 declare its scope: ``direction`` (forward, backward, bidirectional, terminate, pseudo), ``max_scope`` and
-``terminated_by`` (see :mod:`lang2sym.categories` and docs/api.md). An unknown key, a missing key or a bad
-value is a :class:`RuleError` naming the file, the line and the key.
+``terminated_by`` (see :mod:`lang2sym.rules.categories` and docs/api.md). An unknown key, a missing key or a
+bad value is a :class:`RuleError` naming the file, the line and the key.
 """
 
 from __future__ import annotations
@@ -22,18 +22,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Final
 
-from .categories import (  # noqa: F401  (re-exported: the categories' home is lang2sym.categories)
-    CATEGORIES,
-    CUE_CATEGORIES,
-    DIRECTIONS,
-    LEXICON_CATEGORIES,
-    NEXT_TO_TERM,
-    REQUIRES,
-    SCOPE_DEFAULTS,
-    Scope,
-)
-from .frozen import reduce_frozen
-from .jsonl import file_lines, json_error
+from ..frozen import reduce_frozen
+from ..io.jsonl import file_lines, json_error
+from .categories import CATEGORIES, DIRECTIONS, NEXT_TO_TERM, REQUIRES, SCOPE_DEFAULTS, Scope
 
 _SCHEMA: Final[dict[str, tuple[type | tuple[type, ...], bool]]] = {
     "id": (str, True),
@@ -233,7 +224,7 @@ def read_rules(path: str | Path) -> list[Rule]:
 
 
 def parse_lines(lines: Iterable[tuple[str, str]]) -> Iterator[Rule]:
-    """Rules from ``(file:N, line)`` pairs (lang2sym.jsonl.file_lines)."""
+    """Rules from ``(file:N, line)`` pairs (lang2sym.io.jsonl.file_lines)."""
     for where, line in lines:
         if not line.strip() or line.lstrip().startswith("//"):
             continue
@@ -274,8 +265,9 @@ class RuleSet:
         return cls(rule for file in files for rule in read_rules(file))
 
     def to_disk(self, path: str | Path) -> None:
-        """Write all rules to one JSONL file (atomically for a regular file: see lang2sym.io.atomic_write)."""
-        from .io import atomic_write
+        """Write all rules to one JSONL file (atomically for a regular file: see
+        lang2sym.io.atomic.atomic_write)."""
+        from ..io.atomic import atomic_write
 
         with atomic_write(path) as out:
             out.writelines(json.dumps(r.to_dict(), ensure_ascii=False) + "\n" for r in self)

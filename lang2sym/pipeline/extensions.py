@@ -3,7 +3,8 @@ declared once, with its type and what it holds.
 
 | field | type | written by | read by |
 |---|---|---|---|
-| ``l2s_features`` | :class:`~lang2sym.features.TokenFeatures` | the first component | all components |
+| ``l2s_features`` | :class:`~lang2sym.pipeline.features.TokenFeatures` | the first component | all components
+|
 | ``l2s_markup`` | ``list[RawCue]`` | lang2sym_hesitation | repair, uncertainty, symbolizer |
 | ``l2s_hesitations`` | ``list[RawCue]`` | lang2sym_hesitation | repair, uncertainty, symbolizer |
 | ``l2s_repairs`` | ``list[RawRepair]`` | lang2sym_repair | symbolizer |
@@ -22,7 +23,6 @@ spaCy keys that slot another way, they fall back to ``doc._``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from types import SimpleNamespace
 from typing import Any, Final
@@ -30,7 +30,7 @@ from typing import Any, Final
 from spacy.tokens import Doc
 from spacy.tokens.underscore import Underscore
 
-from .frozen import reduce_frozen
+from ..frozen import reduce_frozen
 
 FEATURES: Final = "l2s_features"
 MARKUP: Final = "l2s_markup"
@@ -75,8 +75,6 @@ FIELDS: Final = {
         DocField(GUIDANCE, "Guidance", "symbols, confidences, tau_h and cues of the whole Doc"),
     )
 }
-#: Old names that still work: ``doc._.l2s_hedges`` is ``doc._.l2s_scope_cues`` (it never held hedges only).
-ALIASES: Final = {"l2s_hedges": SCOPE_CUES}
 
 
 def _slot(name: str) -> tuple:
@@ -94,7 +92,7 @@ def _fast_access() -> bool:
 
 _FAST: Final = _fast_access()
 #: the user_data key of each field (made once: a key tuple per lookup was a tenth of the lookup)
-_SLOTS: Final = {name: _slot(name) for name in (*FIELDS, *ALIASES)}
+_SLOTS: Final = {name: _slot(name) for name in FIELDS}
 
 
 def get(doc: Doc, name: str) -> Any:
@@ -119,17 +117,6 @@ def register() -> None:
     for name in FIELDS:
         if not Doc.has_extension(name):
             Doc.set_extension(name, default=None)
-    for old, new in ALIASES.items():
-        if not Doc.has_extension(old):
-            Doc.set_extension(old, getter=_reader(new), setter=_writer(new))
-
-
-def _reader(name: str) -> Callable[[Doc], Any]:
-    return lambda doc: get(doc, name)
-
-
-def _writer(name: str) -> Callable[[Doc, Any], None]:
-    return lambda doc, value: put(doc, name, value)
 
 
 register()

@@ -68,7 +68,7 @@ def json_objects(lines: Iterable[tuple[str, str]], error: type[Exception]) -> It
 def file_lines(
     file: str | os.PathLike | Traversable, name: str, error: type[Exception]
 ) -> Iterator[tuple[str, str]]:
-    """``(name:N, line)`` for every line of a text file, checked whole first (lang2sym.textfile); a file
+    """``(name:N, line)`` for every line of a text file, checked whole first (lang2sym.io.textfile); a file
     that cannot be read raises ``error``."""
     try:
         text = open_text(file, name)
