@@ -24,5 +24,6 @@ from .validation import Problem, validate
 
 __all__ = [
     "FIELDS", "OPTIONAL_FIELDS", "ORIGINS", "PHENOMENA", "SPLITS", "STYLES", "DatasetError", "Problem",
-    "data_root", "entry_count", "floorplan_names", "iter_entries", "load", "load_floorplan", "stats", "validate",
+    "data_root", "entry_count", "floorplan_names", "iter_entries", "load", "load_floorplan", "stats",
+    "validate",
 ]  # fmt: skip

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 from dataset_fixtures import FakeSymbolizer, good_entries, write_dataset
-from lang2sym.evaluation.lang2sym_dataset import evaluate
 
 import lang2sym
 from lang2sym import datasets as ds
+from lang2sym.evaluation.lang2sym_dataset import evaluate
 
 
 def _text(entry_id: str) -> str:

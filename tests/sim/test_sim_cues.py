@@ -7,11 +7,11 @@ import itertools
 import statistics
 
 import pytest
-from lang2sym.trust import TrustConfig
 
 from lang2sym.realizer import realize
 from lang2sym.sim.bystanders import cue_plan_for
 from lang2sym.sim.profiles import PROFILES, Profile
+from lang2sym.trust import TrustConfig
 
 CALIBRATED = PROFILES["misleading"]
 LINEAR = dataclasses.replace(CALIBRATED, cues="linear")

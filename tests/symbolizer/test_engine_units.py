@@ -10,13 +10,13 @@ import spacy
 from golden_outputs import golden_record, load, own_inputs
 from spacy.attrs import IDX, ORTH, SENT_START, SPACY
 
-from lang2sym.pipeline import extensions
 from lang2sym.disfluency.base import RawCue, covered, word_indices
 from lang2sym.disfluency.repair_context import RepairContext, RepairWords, next_same
 from lang2sym.disfluency.repair_cutoff import cutoffs
 from lang2sym.disfluency.repair_repetition import repetitions
 from lang2sym.disfluency.repair_rough_copy import rough_copies
 from lang2sym.disfluency.repair_terms import editing_term_repairs
+from lang2sym.pipeline import extensions
 from lang2sym.pipeline.features import TokenFeatures, features
 from lang2sym.rules.lexicon import BIT, PUNCT, WH
 from lang2sym.symbolizer import passes
