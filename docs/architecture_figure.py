@@ -70,7 +70,7 @@ ARROWS = (
 #: The layers below the flows: (title, modules), drawn as bands.
 LAYERS = (
     ("API and CLI", ("pipeline.api", "frame", "html_view", "cli")),
-    ("rules as data", ("rules.ruleset", "rules.store", "rules.categories", "rules.lexicon")),
+    ("rules as data", ("rules.ruleset", "rules.compiled", "rules.categories", "rules.lexicon")),
     ("shared chores", ("io.atomic", "io.jsonl", "io.textfile", "floorplan", "trust")),
 )
 ROW_NAMES = ("text", "audio", "simulation", "dataset")

@@ -4,19 +4,19 @@ lang2sym also declares them as ``spacy_factories`` entry points, so ``spacy.load
 Each works on ``spacy.blank("en")`` and inside any pipeline, with the same results: sentence-scoped rules use
 the Doc's sentences, or, on a Doc without any, those of spaCy's default sentencizer
 (:mod:`lang2sym.pipeline.features`).
-What they read and write on the Doc is declared in :mod:`lang2sym.pipeline.extensions`. The rules are
-component data, shared by the lang2sym components of a pipeline (:mod:`lang2sym.rules.store`): the shipped
-ones unless
-``initialize(rules=...)``, ``add_rules``, ``remove_rule`` or ``use_rules`` say otherwise, saved once by
-``nlp.to_disk``. The affect values travel through the config whole, as ``trust = {"@misc":
-"lang2sym.TrustConfig.v1", ...}``.
+What they read and write on the Doc is declared in :mod:`lang2sym.pipeline.extensions`. The rules are each
+component's own data: the shipped ones unless ``initialize(rules=...)``, ``add_rules``, ``remove_rule`` or
+``use_rules`` say otherwise (a change on one lang2sym component is made on all of the pipeline's), saved by
+each in ``<component>/rules.jsonl`` and loaded back by each, so that ``exclude`` may leave out any of them;
+the same rules are compiled once (:mod:`lang2sym.rules.compiled`). The affect values travel through the
+config whole, as ``trust = {"@misc": "lang2sym.TrustConfig.v1", ...}``.
 
 No ``from __future__ import annotations`` here: spaCy 3.7 reads the factories' annotations as objects.
 """
 
 from collections.abc import Iterable
-from pathlib import Path
 
+from spacy import util
 from spacy.language import Language
 from spacy.scorer import Scorer
 from spacy.util import registry
@@ -24,9 +24,9 @@ from spacy.util import registry
 from ..disfluency.hesitation import HesitationDetector
 from ..disfluency.repair import RepairDetector
 from ..disfluency.uncertainty import UncertaintyDetector
+from ..rules.compiled import compiled, rules_from_bytes, rules_to_bytes, shipped_rules
 from ..rules.lexicon import Lexicon
 from ..rules.ruleset import Rule, RuleSet
-from ..rules.store import RuleStore, store_of
 from ..symbolizer.component import GuidanceBuilder
 from ..trust import TrustConfig
 from . import extensions
@@ -75,13 +75,15 @@ def _phrase_tokenizer(nlp: Language):
 
 
 class RuleComponent:
-    """What all lang2sym components share: the pipeline's rules, their I/O, and a worker (the detector or
-    the guidance builder) rebuilt whenever the rules change. The worker keeps no state of a Doc."""
+    """What all lang2sym components share: their rules (this component's own data), the rules' I/O, and a
+    worker (the detector or the guidance builder) made from the compiled rules, again whenever they change.
+    The worker keeps no state of a Doc."""
 
     def __init__(self, nlp: Language, name: str, config: TrustConfig):
         self.nlp, self.name, self.config = nlp, name, config
-        self.store: RuleStore = store_of(nlp, _phrase_tokenizer(nlp))
-        self._version = -1
+        self._tokenize = _phrase_tokenizer(nlp)
+        self._rules: RuleSet | None = None  # None: the shipped rules, read on first use
+        self._lexicon: Lexicon | None = None
         self.worker = None
 
     def _make_worker(self, lexicon: Lexicon):
@@ -91,61 +93,83 @@ class RuleComponent:
         return self._current_worker()(doc)
 
     def _current_worker(self):
-        """The worker for the current rules (rebuilt when they changed since the last Doc)."""
-        if self._version != self.store.version or self.worker is None:
-            version = self.store.version
-            self.worker = self._make_worker(self.store.lexicon)
-            self._version = version
-        return self.worker
+        """The worker for the current rules (made on the first Doc after they changed)."""
+        worker = self.worker
+        if worker is None:
+            worker = self.worker = self._make_worker(self.lexicon)
+        return worker
 
     @property
     def rules(self) -> RuleSet:
-        return self.store.rules
+        """This component's rules. Change them with ``add_rules``, ``remove_rule`` or ``use_rules``: a rule
+        set changed in place is not compiled again."""
+        if self._rules is None:
+            self._rules = shipped_rules()
+        return self._rules
 
     @property
     def lexicon(self) -> Lexicon:
-        return self.store.lexicon
+        """The compiled rules (shared with every component whose rules are the same)."""
+        lexicon = self._lexicon
+        if lexicon is None:
+            lexicon = self._lexicon = compiled(self.rules, self.nlp.tokenizer, self._tokenize)
+        return lexicon
+
+    def _set_rules(self, rules: RuleSet) -> None:
+        """Use ``rules`` in this component from the next Doc on."""
+        self._rules, self._lexicon, self.worker = rules, None, None
 
     # -- the rules --------------------------------------------------------------------------------------
+    # The lang2sym components of a pipeline read one rule set (the symbolizer looks up the scope of the cues
+    # the detectors found by their rule ids), so a change made on any of them is made on all of them. Each
+    # still saves and loads its own copy, so that any of them can be left out of a save or a load.
+    def _pipeline_components(self) -> list["RuleComponent"]:
+        found = [proc for _, proc in self.nlp.pipeline if isinstance(proc, RuleComponent)]
+        return found if self in found else [*found, self]
+
     def initialize(self, get_examples=None, *, nlp: Language | None = None, rules=None) -> None:
         """``nlp.initialize()``: ``rules`` (rule dicts, :class:`Rule` s or a :class:`RuleSet`) replace the
         pipeline's rules; without them the rules stay as they are."""
         if rules is not None:
             self.use_rules(rules if isinstance(rules, RuleSet) else RuleSet(_rules(rules)))
 
-    def use_rules(self, rules: RuleSet, lexicon: Lexicon | None = None) -> None:
-        """Replace the pipeline's rules (``lexicon``: their compiled form, if at hand)."""
-        self.store.use(rules, lexicon)
+    def use_rules(self, rules: RuleSet) -> None:
+        """Replace the rules of the pipeline's lang2sym components."""
+        for component in self._pipeline_components():
+            component._set_rules(rules)
 
     def add_rules(self, rules: Iterable[Rule | dict]) -> None:
         """Add rules to the pipeline's rules (their ids must be new)."""
-        self.store.add(_rules(rules))
+        updated = RuleSet(self.rules)
+        for rule in _rules(rules):
+            updated.add(rule)
+        self.use_rules(updated)
 
     def remove_rule(self, rule_id: str) -> Rule:
         """Remove a rule from the pipeline's rules and return it."""
-        return self.store.remove(rule_id)
+        updated = RuleSet(self.rules)
+        removed = updated.remove(rule_id)
+        self.use_rules(updated)
+        return removed
 
-    # -- serialisation ------------------------------------------------------------------------------------
-    def _owner(self) -> str | None:
-        """The lang2sym component of the pipeline that saves the shared rules, or None if it is this one."""
-        for name, proc in self.nlp.pipeline:
-            if isinstance(proc, RuleComponent) and proc.store is self.store:
-                return None if proc is self else name
-        return None
-
+    # -- serialisation: the rules as this component's data, as spaCy's rulers keep their patterns -----------
     def to_disk(self, path, *, exclude=()) -> None:
-        self.store.save(Path(path), self._owner())
+        """``path/rules.jsonl`` (unless ``exclude`` names ``"rules"``)."""
+        serializers = {"rules": lambda p: self.rules.to_disk(p.with_suffix(".jsonl"))}
+        util.to_disk(path, serializers, exclude)
 
     def from_disk(self, path, *, exclude=()):
-        self.store.load(Path(path))
+        """The rules of ``path/rules.jsonl`` (unless ``exclude`` names ``"rules"``), for this component."""
+        readers = {"rules": lambda p: self._set_rules(RuleSet.from_disk(p.with_suffix(".jsonl")))}
+        util.from_disk(path, readers, exclude)
         return self
 
     def to_bytes(self, *, exclude=()) -> bytes:
-        return b"" if self._owner() else self.store.to_bytes()
+        return util.to_bytes({"rules": lambda: rules_to_bytes(self.rules)}, exclude)
 
     def from_bytes(self, data: bytes, *, exclude=()):
-        if data:  # the owner's bytes hold the rules, the others' are empty
-            self.store.from_bytes(data, f"<{self.name} bytes>")
+        where = f"<{self.name} bytes>"
+        util.from_bytes(data, {"rules": lambda b: self._set_rules(rules_from_bytes(b, where))}, exclude)
         return self
 
 

@@ -1,3 +1,3 @@
 """Rules as data: the JSONL schema (:mod:`.ruleset`), what each rule category holds (:mod:`.categories`),
-the compiled phrase and regex matcher (:mod:`.lexicon`) and a pipeline's rules, compiled once
-(:mod:`.store`)."""
+the phrase and regex matcher they compile to (:mod:`.lexicon`) and that compilation, done once for rules of
+the same content (:mod:`.compiled`)."""

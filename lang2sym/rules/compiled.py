@@ -1,105 +1,61 @@
-"""The rules of one spaCy pipeline: loaded and compiled once, shared by all its lang2sym components.
+"""Rules compiled once: the :class:`Lexicon` of a rule set, kept by the rules' content.
 
-The rules are component data, as a SpanRuler's patterns are: set by ``initialize(rules=...)``, ``add_rules``
-or ``use_rules``, and saved with the pipeline. ``nlp.to_disk(d)`` writes them once, as
-``d/<first lang2sym component>/rules.jsonl``; every other lang2sym component writes ``rules.json`` naming that
-folder, and ``from_disk`` reads the rules back from it. No path goes into ``config.cfg``, so the saved folder
-is whole on its own.
+Each lang2sym component holds its own :class:`RuleSet` (component data, as a SpanRuler's patterns are) and
+asks :func:`compiled` for its matcher. Components whose rules are the same (the four of a pipeline, most of
+the time) get the same compiled :class:`Lexicon`, however their rules were set or loaded, because the cache
+is keyed by what the rules say, not by where they came from. A phrase is split into tokens the way the
+pipeline's tokenizer splits it, so the tokenizer is part of the key.
 """
 
 from __future__ import annotations
 
-import json
-from collections.abc import Callable, Iterable, Sequence
-from pathlib import Path
+from collections.abc import Callable, Sequence
+from functools import lru_cache
+from typing import Any
 
-from ..io.atomic import atomic_write
 from .lexicon import Lexicon
 from .ruleset import Rule, RuleError, RuleSet, parse_lines
 
-RULES_FILE = "rules.jsonl"
-POINTER_FILE = "rules.json"
+#: How many compiled rule sets are kept (each pipeline usually needs one).
+CACHE_SIZE = 8
+#: (the rules, id of the tokenizer) -> (the tokenizer, kept so that its id is not reused; the lexicon)
+_CACHE: dict[tuple[tuple[Rule, ...], int], tuple[Any, Lexicon]] = {}
 
 
-class RuleStore:
-    """A pipeline's :class:`RuleSet` and its compiled :class:`Lexicon`. ``version`` changes with every change
-    of the rules, so that the components rebuild their workers on their next call. The default rules are
-    compiled on first use: a pipeline loaded from disk compiles only the rules it loads."""
-
-    def __init__(self, tokenize: Callable[[str], Sequence[str]]):
-        self.tokenize = tokenize
-        self._rules: RuleSet | None = None
-        self._lexicon: Lexicon | None = None
-        self.version = 0
-        self.source: Path | None = None  # the file the rules were last read from
-
-    @property
-    def rules(self) -> RuleSet:
-        if self._rules is None:
-            self._rules = RuleSet.default()
-        return self._rules
-
-    @property
-    def lexicon(self) -> Lexicon:
-        lexicon = self._lexicon
-        if lexicon is None:
-            lexicon = self._lexicon = Lexicon(self.rules, self.tokenize)
-        return lexicon
-
-    def use(self, rules: RuleSet, lexicon: Lexicon | None = None, source: Path | None = None) -> None:
-        """Use these rules from now on (``lexicon``: their compiled form, if already at hand)."""
-        self._rules, self._lexicon, self.source = rules, lexicon, source
-        self.version += 1
-
-    def add(self, rules: Iterable[Rule | dict]) -> None:
-        """Add rules (:class:`Rule` objects or their JSON dicts); their ids must be new."""
-        updated = RuleSet(self.rules)
-        for rule in rules:
-            updated.add(rule)
-        self.use(updated)
-
-    def remove(self, rule_id: str) -> Rule:
-        """Remove the rule with this id and return it."""
-        updated = RuleSet(self.rules)
-        removed = updated.remove(rule_id)
-        self.use(updated)
-        return removed
-
-    # -- serialisation ---------------------------------------------------------------------------------
-    def to_bytes(self) -> bytes:
-        return "".join(json.dumps(r.to_dict(), ensure_ascii=False) + "\n" for r in self.rules).encode("utf-8")
-
-    def from_bytes(self, data: bytes, where: str = "<bytes>") -> None:
-        lines = ((f"{where}:{n}", line) for n, line in enumerate(data.decode("utf-8").split("\n"), 1))
-        self.use(RuleSet(parse_lines(lines)))
-
-    def save(self, folder: Path, owner: str | None) -> None:
-        """Write the rules into ``folder``, or, when another component (``owner``) writes them, a pointer."""
-        folder.mkdir(parents=True, exist_ok=True)
-        if owner is None:
-            self.rules.to_disk(folder / RULES_FILE)
-        else:
-            with atomic_write(folder / POINTER_FILE) as out:
-                out.write(json.dumps({"rules_in": owner}) + "\n")
-
-    def load(self, folder: Path) -> None:
-        """Read the rules saved by :meth:`save` into ``folder`` (or into the folder its pointer names)."""
-        file = folder / RULES_FILE
-        if not file.exists():
-            pointer = folder / POINTER_FILE
-            if not pointer.exists():
-                raise RuleError(
-                    f"{folder}: neither {RULES_FILE} nor {POINTER_FILE} (not a saved lang2sym component)"
-                )
-            file = folder.parent / json.loads(pointer.read_text(encoding="utf-8"))["rules_in"] / RULES_FILE
-        if self.source is not None and self.source == file.resolve():
-            return  # the component that owns the file read it already
-        self.use(RuleSet.from_disk(file), source=file.resolve())
+def compiled(rules: RuleSet, tokenizer: Any, tokenize: Callable[[str], Sequence[str]]) -> Lexicon:
+    """The compiled form of ``rules`` for phrases split by ``tokenize`` (``tokenizer``'s way); compiled on
+    the first request, the same object for every later one with rules of the same content."""
+    key = (tuple(rules), id(tokenizer))
+    found = _CACHE.get(key)
+    if found is not None and found[0] is tokenizer:
+        return found[1]
+    lexicon = Lexicon(rules, tokenize)
+    if len(_CACHE) >= CACHE_SIZE:
+        del _CACHE[next(iter(_CACHE))]  # the oldest
+    _CACHE[key] = (tokenizer, lexicon)
+    return lexicon
 
 
-def store_of(nlp, tokenize: Callable[[str], Sequence[str]]) -> RuleStore:
-    """The pipeline's rule store, made on first use."""
-    store = nlp.__dict__.get("_lang2sym_rules")
-    if store is None:
-        store = nlp.__dict__["_lang2sym_rules"] = RuleStore(tokenize)
-    return store
+@lru_cache(maxsize=1)
+def _shipped() -> tuple[Rule, ...]:
+    return tuple(RuleSet.default())
+
+
+def shipped_rules() -> RuleSet:
+    """The shipped rules, as a new :class:`RuleSet` (read from the package once per process)."""
+    return RuleSet(_shipped())
+
+
+def rules_to_bytes(rules: RuleSet) -> bytes:
+    """The rules as JSONL bytes (what a component's ``to_bytes`` holds)."""
+    return b"".join(rule.to_json().encode("utf-8") + b"\n" for rule in rules)
+
+
+def rules_from_bytes(data: bytes, where: str) -> RuleSet:
+    """The rules of :func:`rules_to_bytes`; a bad line is a :class:`RuleError` naming ``where`` and its
+    line."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise RuleError(f"{where}: not UTF-8 ({exc})") from None
+    return RuleSet(parse_lines((f"{where}:{n}", line) for n, line in enumerate(text.split("\n"), 1)))

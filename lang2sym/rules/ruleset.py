@@ -151,6 +151,10 @@ class Rule:
             self.terminated_by if self.terminated_by is not None else default.terminated_by,
         )
 
+    def to_json(self) -> str:
+        """The rule as one JSONL line (without its line feed)."""
+        return json.dumps(self.to_dict(), ensure_ascii=False)
+
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"id": self.id, "category": self.category}
         if self.regex is not None:
@@ -270,7 +274,7 @@ class RuleSet:
         from ..io.atomic import atomic_write
 
         with atomic_write(path) as out:
-            out.writelines(json.dumps(r.to_dict(), ensure_ascii=False) + "\n" for r in self)
+            out.writelines(rule.to_json() + "\n" for rule in self)
 
     def add(self, rule: Rule | dict) -> None:
         """Add a rule (a :class:`Rule` or its JSON dict). Its id must be new."""

@@ -59,11 +59,8 @@ def test_pipeline_to_disk_and_back(tmp_path, nlp):
     again = spacy.load(tmp_path / "pipe")
     text = "Take a right uhh I mean take a left and go straight"
     assert again(text)._.l2s_guidance == nlp(text)._.l2s_guidance
-    # the rules are written once, by the first lang2sym component; the others point to them
-    assert (tmp_path / "pipe" / "lang2sym_hesitation" / "rules.jsonl").exists()
-    for name in PIPE_NAMES[1:]:
-        assert not (tmp_path / "pipe" / name / "rules.jsonl").exists()
-        assert (tmp_path / "pipe" / name / "rules.json").exists()
+    for name in PIPE_NAMES:  # each component saves its own rules
+        assert (tmp_path / "pipe" / name / "rules.jsonl").exists()
 
 
 def test_fast_phrase_split_agrees_with_the_tokenizer():

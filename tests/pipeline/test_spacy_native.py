@@ -1,5 +1,6 @@
 """The components as spaCy citizens: entry points, a saved pipeline loaded by a process that never imports
-lang2sym, rules as component data written once, TrustConfig through the config, cues and phrases as
+lang2sym, rules as each component's data (saved, loaded and left out with ``exclude`` like a SpanRuler's
+patterns), TrustConfig through the config, cues and phrases as
 ``doc.spans`` that displaCy shows and spaCy's scorer scores."""
 
 import json
@@ -14,7 +15,7 @@ from spacy import displacy
 from spacy.training import Example
 
 import lang2sym.pipeline.components  # noqa: F401  (registers the factories)
-from lang2sym import RuleSet, Symbolizer, TrustConfig
+from lang2sym import RuleError, RuleSet, Symbolizer, TrustConfig
 from lang2sym.pipeline.api import build_pipeline
 from lang2sym.pipeline.components import PIPE_NAMES
 
@@ -73,18 +74,13 @@ def test_a_saved_pipeline_loads_in_a_fresh_process_with_the_golden_results(tmp_p
     assert len(records) == len(items) and changed == []
 
 
-def test_the_saved_folder_holds_the_rules_once_and_no_path(tmp_path, nlp):
+def test_the_saved_folder_holds_each_components_rules_and_no_path(tmp_path, nlp):
     nlp.to_disk(tmp_path / "pipe")
-    files = sorted(p.relative_to(tmp_path / "pipe").as_posix() for p in (tmp_path / "pipe").rglob("rules.*"))
-    assert files == [
-        "lang2sym_hesitation/rules.jsonl",
-        "lang2sym_repair/rules.json",
-        "lang2sym_symbolizer/rules.json",
-        "lang2sym_uncertainty/rules.json",
-    ]
-    assert len((tmp_path / "pipe" / "lang2sym_hesitation" / "rules.jsonl").read_text().splitlines()) == len(
-        RuleSet.default()
-    )
+    files = sorted(p.relative_to(tmp_path / "pipe").as_posix() for p in (tmp_path / "pipe").rglob("rules*"))
+    assert files == [f"{name}/rules.jsonl" for name in sorted(PIPE_NAMES)]
+    for name in PIPE_NAMES:
+        saved = RuleSet.from_disk(tmp_path / "pipe" / name / "rules.jsonl")
+        assert _dicts(saved) == _dicts(RuleSet.default())
     config = (tmp_path / "pipe" / "config.cfg").read_text()
     assert "rules" not in config and str(tmp_path) not in config
     assert '@misc = "lang2sym.TrustConfig.v1"' in config  # the affect values travel whole
@@ -101,16 +97,93 @@ def test_custom_rules_and_affects_travel_with_the_saved_pipeline(tmp_path):
     assert Symbolizer()("turn left, reckon so").confidences == [1.0]
 
 
+def _dicts(rules):
+    return [rule.to_dict() for rule in rules]
+
+
+def _blank_with_components():
+    nlp = spacy.blank("en", config=lang2sym.pipeline.tokenizer.CONFIG)
+    for name in PIPE_NAMES:
+        nlp.add_pipe(name)
+    return nlp
+
+
 def test_bytes_round_trip():
     rules = RuleSet.default()
     rules.remove("unc.probably")
     nlp = build_pipeline(rules=rules)
-    again = spacy.blank("en", config=lang2sym.pipeline.tokenizer.CONFIG)
-    for name in PIPE_NAMES:
-        again.add_pipe(name)
+    again = _blank_with_components()
     again.from_bytes(nlp.to_bytes())
     assert again("probably go left")._.l2s_guidance.confidences == [1.0]
-    assert nlp.get_pipe("lang2sym_repair").to_bytes() == b""  # the rules are in the first component's bytes
+    assert all(len(again.get_pipe(name).rules) == len(rules) for name in PIPE_NAMES)
+
+
+# -- exclude: the two defects of the shared store (issue 17) and each component left out ------------------
+RECKON = {"id": "unc.reckon_so", "category": "uncertainty", "words": ["reckon so"]}
+
+
+def _with_an_added_rule():
+    nlp = build_pipeline()
+    nlp.get_pipe("lang2sym_symbolizer").add_rules([RECKON])
+    return nlp
+
+
+@pytest.mark.parametrize("left_out", PIPE_NAMES)
+def test_a_component_left_out_of_to_disk_and_spacy_load(tmp_path, left_out):
+    """Saved without one component and loaded without it: the others keep their own (added) rules. With
+    the rules saved once by the first component, leaving that one out was a RuleError at load."""
+    nlp = _with_an_added_rule()
+    nlp.to_disk(tmp_path / "pipe", exclude=[left_out])
+    assert not (tmp_path / "pipe" / left_out).exists()
+    again = spacy.load(tmp_path / "pipe", exclude=[left_out])
+    assert left_out not in again.pipe_names
+    for name in again.pipe_names:
+        assert len(again.get_pipe(name).rules) == len(RuleSet.default()) + 1
+        assert "unc.reckon_so" in again.get_pipe(name).rules
+    if left_out != "lang2sym_symbolizer":
+        guidance = again("turn left, reckon so")._.l2s_guidance
+        hedged = left_out != "lang2sym_uncertainty"
+        assert guidance.directions == ["L"] and guidance.confidences == [0.5 if hedged else 1.0]
+
+
+@pytest.mark.parametrize("left_out", PIPE_NAMES)
+def test_a_component_left_out_of_to_bytes_keeps_the_others_rules(left_out):
+    """``nlp.to_bytes(exclude=[name])``: the other components' bytes hold their rules, the added one too
+    (it was lost, 174 -> 173, when only the first component's bytes held the rules)."""
+    data = _with_an_added_rule().to_bytes(exclude=[left_out])
+    again = _blank_with_components()
+    again.from_bytes(data, exclude=[left_out])
+    for name in PIPE_NAMES:
+        expected = len(RuleSet.default()) + (name != left_out)
+        assert len(again.get_pipe(name).rules) == expected, name
+
+
+@pytest.mark.parametrize("name", PIPE_NAMES)
+def test_a_component_leaves_out_its_rules_when_told(tmp_path, name):
+    component = _with_an_added_rule().get_pipe(name)
+    fresh = _blank_with_components().get_pipe(name)
+    assert _dicts(fresh.from_bytes(component.to_bytes(exclude=["rules"])).rules) == _dicts(RuleSet.default())
+    assert "unc.reckon_so" not in fresh.from_bytes(component.to_bytes(), exclude=["rules"]).rules
+    component.to_disk(tmp_path / name, exclude=["rules"])
+    assert not (tmp_path / name / "rules.jsonl").exists()
+    fresh.from_disk(tmp_path / name, exclude=["rules"])  # nothing to read, nothing read
+    component.to_disk(tmp_path / name)
+    assert "unc.reckon_so" in fresh.from_disk(tmp_path / name).rules
+
+
+def test_a_component_folder_without_its_rules_is_an_error_naming_the_file(tmp_path):
+    (tmp_path / "lang2sym_repair").mkdir()
+    with pytest.raises(RuleError, match="rules.jsonl"):
+        _blank_with_components().get_pipe("lang2sym_repair").from_disk(tmp_path / "lang2sym_repair")
+
+
+def test_identical_rules_are_compiled_once():
+    nlp = _with_an_added_rule()
+    loaded = _blank_with_components()
+    loaded.from_bytes(nlp.to_bytes())
+    lexicons = {id(pipeline.get_pipe(n).lexicon) for pipeline in (nlp, loaded) for n in PIPE_NAMES}
+    assert len(lexicons) == 2  # one per pipeline (their tokenizers differ), not one per component
+    assert len({id(nlp.get_pipe(n).lexicon) for n in PIPE_NAMES}) == 1
 
 
 def test_rules_are_component_data_shared_by_the_pipeline():
