@@ -2,17 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Final
-
 from spacy.tokens import Doc
 
 from ..pipeline import extensions
 from ..pipeline.features import TokenFeatures, features
-from ..rules.lexicon import ALPHA, BIT, PUNCT, SPACE, Lexicon
+from ..rules.lexicon import ALPHA, PUNCT, SPACE, Lexicon
+from ..symbolizer.classes import FILLER
 from ..trust import TrustConfig
 from .base import RawCue
-
-FILLER: Final = BIT["filler"]
 
 
 class HesitationDetector:

@@ -7,22 +7,18 @@ that order, each on the words the ones before left free; :mod:`.repair_context` 
 
 from __future__ import annotations
 
-from typing import Final
-
 from spacy.tokens import Doc
 
 from ..pipeline import extensions
 from ..pipeline.features import features
-from ..rules.lexicon import BIT, Lexicon
+from ..rules.lexicon import Lexicon
+from ..symbolizer.classes import CUTOFF, EDITING_TERM
 from .base import RawRepair, covered, word_indices
 from .repair_context import RepairContext, RepairWords
 from .repair_cutoff import cutoffs
 from .repair_repetition import repeats_into_reparanda, repetitions
 from .repair_rough_copy import rough_copies
 from .repair_terms import editing_term_repairs
-
-EDITING_TERM: Final = BIT["editing_term"]
-CUTOFF: Final = BIT["cutoff"]
 
 
 class RepairDetector:

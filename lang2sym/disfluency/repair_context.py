@@ -11,12 +11,11 @@ from bisect import bisect_left
 from typing import Final
 
 from ..pipeline.features import TokenFeatures, first_from, last_before
-from ..rules.categories import SCOPE_DEFAULTS, Scope
-from ..rules.lexicon import BIT, CAPITAL, PUNCT, SPACE, Lexicon, bits
+from ..rules.categories import Scope, default_scope
+from ..rules.lexicon import CAPITAL, PUNCT, SPACE, Lexicon, bits
 
 #: The scope of an editing term whose rule declares none, and of a filler alone as interregnum.
-TERM_SCOPE: Final = SCOPE_DEFAULTS["editing_term"][0]
-FUNCTION_WORD: Final = BIT["function_word"]
+TERM_SCOPE: Final = default_scope("editing_term")
 
 
 class RepairWords:

@@ -3,13 +3,9 @@ restart that repeats what came before the fragment drops that too ("go str-- go 
 
 from __future__ import annotations
 
-from typing import Final
-
-from ..rules.lexicon import BIT
+from ..symbolizer.classes import CUTOFF
 from .base import RawRepair
 from .repair_context import RepairContext
-
-CUTOFF: Final = BIT["cutoff"]
 
 
 def cutoffs(ctx: RepairContext, word_ids: list[int], used: set[int]) -> list[RawRepair]:

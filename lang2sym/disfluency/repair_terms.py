@@ -20,12 +20,11 @@ from typing import Final
 
 from ..pipeline.features import last_before
 from ..rules.categories import Scope
-from ..rules.lexicon import BIT, CAPITAL, WH, Match
+from ..rules.lexicon import CAPITAL, WH, Match
+from ..symbolizer.classes import DISCOURSE_MARKER, EDITING_TERM
 from .base import RawRepair
 from .repair_context import TERM_SCOPE, RepairContext
 
-EDITING_TERM: Final = BIT["editing_term"]
-DISCOURSE_MARKER: Final = BIT["discourse_marker"]
 # Word classes a filler alone can mark as replaced ("Germany er Bavaria"); a direction after a filler is the
 # next action ("go straight, um, left"), not a replacement.
 _SUBSTITUTABLE: Final = frozenset({"name", "number"})

@@ -24,7 +24,7 @@ from typing import Any, Final
 
 from ..frozen import reduce_frozen
 from ..io.jsonl import file_lines, json_error
-from .categories import CATEGORIES, DIRECTIONS, NEXT_TO_TERM, REQUIRES, SCOPE_DEFAULTS, Scope
+from .categories import CATEGORIES, DIRECTIONS, NEXT_TO_TERM, REQUIRES, SCOPED, Scope
 
 _SCHEMA: Final[dict[str, tuple[type | tuple[type, ...], bool]]] = {
     "id": (str, True),
@@ -141,10 +141,10 @@ class Rule:
     def scope(self) -> Scope | None:
         """The scope the rule declares, with its category's defaults for what it leaves out (None for a
         category without scope: the direction lexicon, word classes...)."""
-        known = SCOPE_DEFAULTS.get(self.category)
-        if known is None:
+        category = CATEGORIES.get(self.category)
+        default = category.scope if category is not None else None
+        if default is None:
             return None
-        default = known[0]
         return Scope(
             self.direction or default.direction,
             self.max_scope if self.max_scope is not None else default.max_scope,
@@ -184,12 +184,12 @@ def _check_scope(data: dict, where: str) -> None:
     if not keys:
         return
     category = data["category"]
-    if category not in SCOPE_DEFAULTS:
+    default, allowed = CATEGORIES[category].scope, CATEGORIES[category].directions
+    if default is None:
         raise RuleError(
-            f"{where}: key {keys[0]!r} is for the categories with a scope "
-            f"({', '.join(SCOPE_DEFAULTS)}), not {category!r}"
+            f"{where}: key {keys[0]!r} is for the categories with a scope ({', '.join(SCOPED)}), "
+            f"not {category!r}"
         )
-    default, allowed = SCOPE_DEFAULTS[category]
     direction = data.get("direction", default.direction)
     if direction not in allowed:
         known = "" if direction in DIRECTIONS else f" (directions: {', '.join(DIRECTIONS)})"

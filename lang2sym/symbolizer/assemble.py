@@ -16,7 +16,7 @@ from collections.abc import Iterable, Sequence
 from ..disfluency.base import RawCue, RawRepair
 from ..guidance import Cue, Guidance, Landmark, Symbol
 from ..pipeline.features import TokenFeatures, first_from, last_before
-from ..rules.categories import SCOPE_DEFAULTS, Scope
+from ..rules.categories import Scope, default_scope
 from ..rules.lexicon import PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
@@ -78,7 +78,7 @@ class Assembler:
             rule = rules[cue.rule] if cue.rule in rules else None
             category = "pause_mark" if cue.category == "pause" else cue.category
             found = rule.scope if rule is not None else None
-            scope = self._scopes[cue.rule] = found or SCOPE_DEFAULTS[category][0]
+            scope = self._scopes[cue.rule] = found or default_scope(category)
         return scope
 
     def build(

@@ -1,4 +1,5 @@
-"""The lexicon categories the direction grammar reads, as mask bits (see :mod:`lang2sym.rules.lexicon`)."""
+"""Every mask bit the components test, one name per rule category, defined here once (see
+:mod:`lang2sym.rules.lexicon`): the direction grammar's and the few the disfluency detectors read."""
 
 from __future__ import annotations
 
@@ -43,6 +44,11 @@ SCOPE_END: Final = BIT["scope_end"]
 DISCOURSE_MARKER: Final = BIT["discourse_marker"]
 MISHEARD_DETERMINER: Final = BIT["misheard_determiner"]
 SIDE_TAIL: Final = BIT["side_tail"]
+# the detectors'
+FILLER: Final = BIT["filler"]
+EDITING_TERM: Final = BIT["editing_term"]
+CUTOFF: Final = BIT["cutoff"]
+FUNCTION_WORD: Final = BIT["function_word"]
 
 
 class GrammarWords:

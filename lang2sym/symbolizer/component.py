@@ -11,9 +11,10 @@ from spacy.tokens import Doc, Span
 from ..disfluency.base import RawCue, RawRepair, covered
 from ..pipeline import extensions
 from ..pipeline.features import TokenFeatures, features
-from ..rules.lexicon import BIT, SPACE, Lexicon
+from ..rules.lexicon import SPACE, Lexicon
 from ..trust import TrustConfig
 from .assemble import Assembler
+from .classes import DIRECTION
 from .parser import DirectionParser
 
 _COMMA_RUN: Final = re.compile(",{2,}")
@@ -21,7 +22,6 @@ _SPACED_PUNCT: Final = tuple((" " + punct, punct) for punct in (",", ".", "?", "
 _SPACE_BEFORE_PUNCT: Final = re.compile(" [,.?!;:]")
 # Cue categories that the parser reads through, as if they were not there ("go, I think, left").
 _TRANSPARENT: Final = ("uncertainty", "booster")
-_DIRECTION: Final = BIT["direction"]
 
 
 class GuidanceBuilder:
@@ -61,7 +61,7 @@ class GuidanceBuilder:
             (r.reparandum[1] - 1, str(found.rule.value))
             for r in repairs
             for i in range(*r.reparandum)
-            if (f.masks[i] | f.heads[i]) & _DIRECTION
+            if (f.masks[i] | f.heads[i]) & DIRECTION
             and (found := self.lexicon.match(f.norms, i, "direction")) is not None
         ]
         parsed = self.parser.parse(f, sentences(f, skip), hints)

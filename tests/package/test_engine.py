@@ -188,12 +188,12 @@ def test_the_doc_reader_is_used_only_under_the_spacy_it_was_built_for():
 def test_frozen_records_survive_pickling(symbolizer):
     """spaCy's n_process pickles Docs with their Guidance; a compiled frozen dataclass needs __reduce__."""
     from lang2sym.pipeline.extensions import FIELDS, GUIDANCE
-    from lang2sym.rules.categories import SCOPE_DEFAULTS
+    from lang2sym.rules.categories import CATEGORIES
     from lang2sym.rules.ruleset import RuleSet
 
     g = symbolizer("go straight and, uh, I think it's the second left")
     rule = next(iter(RuleSet.default()))
-    for record in (g, g.symbols[0], g.cues[0], rule, SCOPE_DEFAULTS["uncertainty"][0], FIELDS[GUIDANCE]):
+    for record in (g, g.symbols[0], g.cues[0], rule, CATEGORIES["uncertainty"], FIELDS[GUIDANCE]):
         assert pickle.loads(pickle.dumps(record)) == record
 
 

@@ -4,7 +4,7 @@ the grammar are lexicon categories that a rule file can change."""
 import pytest
 
 from lang2sym import RuleError, RuleSet, Symbolizer
-from lang2sym.rules.categories import SCOPE_DEFAULTS, WORD_SETS, Scope
+from lang2sym.rules.categories import SCOPED, WORD_SETS, Scope
 from lang2sym.rules.ruleset import Rule
 
 
@@ -56,7 +56,7 @@ def test_bad_scope_keys_name_file_line_and_key(tmp_path, line, message):
 
 def test_every_shipped_cue_rule_states_its_scope_and_round_trips():
     rules = RuleSet.default()
-    scoped = [r for r in rules if r.category in SCOPE_DEFAULTS]
+    scoped = [r for r in rules if r.category in SCOPED]
     assert scoped and all(r.direction is not None for r in scoped)
     for rule in scoped:
         assert Rule.from_dict(rule.to_dict()).scope == rule.scope
