@@ -23,7 +23,7 @@ APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
 LOW_TESTS := tests/pipeline/test_components.py tests/pipeline/test_spacy_native.py tests/symbolizer/test_golden.py \
-  tests/pipeline/test_rule_scope.py tests/symbolizer/test_api.py
+  tests/rules/test_rule_scope.py tests/pipeline/test_api.py
 
 .PHONY: demo test test-spacy-lowest lint bench sim-results system-deps clean
 
