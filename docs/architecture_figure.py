@@ -1,9 +1,10 @@
-"""Draw docs/architecture.png: lang2sym's layers and its three data flows (text, audio, simulation).
+"""Draw docs/architecture.png: lang2sym's three data flows (text, audio, simulation) and its layers.
 
     .venv/bin/python docs/architecture_figure.py            # rewrite docs/architecture.png
 
-Every box names the modules it stands for; tests/package/test_architecture.py checks that each one exists and
-that every package of lang2sym has a box, so the picture fails CI when the layout drifts from it.
+Every box and band names the modules it stands for; tests/package/test_architecture.py checks that each one
+exists, that every package and root module of lang2sym is named (or listed in INTERNAL) and that no module
+imports from a higher layer, so the picture fails CI when the layout drifts from it.
 """
 
 from __future__ import annotations
@@ -67,12 +68,32 @@ ARROWS = (
     ("eval", "symbols", "regression", 0.0),
     ("realized", "data", "template\nentries", 0.0),
 )
-#: The layers below the flows: (title, modules), drawn as bands.
+#: The layers of the package, highest first, drawn as bands below the flows: a module imports only from
+#: its own layer or lower ones (tests/package/test_architecture.py checks every import). A module path names
+#: itself and everything below it.
 LAYERS = (
-    ("API and CLI", ("pipeline.api", "frame", "html_view", "cli")),
+    ("command line", ("cli",)),
+    ("around the pipeline", ("frame", "audio", "sim", "realizer", "datasets", "evaluation")),
+    ("the pipeline (spaCy)", ("pipeline.api", "pipeline.components")),
+    ("the stages", ("disfluency", "symbolizer")),
+    (
+        "the Doc",
+        (
+            "pipeline.tokenizer",
+            "pipeline.features",
+            "pipeline.extensions",
+            "pipeline._spacy",
+            "pipeline._doc_arrays",
+        ),
+    ),
     ("rules as data", ("rules.ruleset", "rules.compiled", "rules.categories", "rules.lexicon")),
-    ("shared chores", ("io.atomic", "io.jsonl", "io.textfile", "floorplan", "trust")),
+    (
+        "results and chores",
+        ("guidance", "trust", "floorplan", "html_view", "io.atomic", "io.jsonl", "io.textfile"),
+    ),
 )
+#: Root modules of the engine's machinery, in no box: below every layer.
+INTERNAL = ("_engine", "frozen")
 ROW_NAMES = ("text", "audio", "simulation", "dataset")
 COLOURS = ("#dbe9f6", "#fde2c8", "#d9f0d3", "#eadcf0")
 
@@ -87,9 +108,9 @@ def draw(out: Path) -> None:
     from lang2sym.io.atomic import save_figure
 
     width, height, dx, dy = 2.3, 0.95, 3.0, 1.55
-    fig, ax = plt.subplots(figsize=(16, 10.5))
+    fig, ax = plt.subplots(figsize=(16, 8 + 0.75 * len(LAYERS)))
     ax.set_xlim(-1.3, 4 * dx + width / 2 + 0.3)
-    ax.set_ylim(-(len(ROW_NAMES) - 1) * dy - 0.9 - 0.75 * len(LAYERS), 0.9)
+    ax.set_ylim(-(len(ROW_NAMES) - 1) * dy - 1.2 - 0.75 * len(LAYERS), 0.9)
     ax.axis("off")
 
     def centre(key: str) -> tuple[float, float]:
@@ -154,6 +175,11 @@ def draw(out: Path) -> None:
         )  # fmt: skip
         ax.text(-0.75, y, title, va="center", fontsize=10, fontweight="bold")
         ax.text(2.0, y, "   ".join(modules), va="center", fontsize=9, family="monospace")
+    ax.text(
+        -0.9, base - 0.75 * len(LAYERS) + 0.3,
+        "layers, highest first: a module imports from its own layer or lower ones only; below them all: "
+        + ", ".join(INTERNAL), fontsize=8, style="italic", color="#444",
+    )  # fmt: skip
     ax.set_title(
         "lang2sym: three ways in (text, audio, simulation), one symbolizer, the dataset beside it",
         fontsize=13,
