@@ -48,7 +48,7 @@ class RepairContext:
     ):
         self.lexicon = lexicon
         self.lists = words
-        self.f = f
+        self.features = f
         self.texts, self.words, self.masks, self.spaces = f.texts, f.norms, f.masks, f.spaces
         self.sent_start = f.sent_start
         self.fillers, self.skip = fillers, skip
@@ -131,7 +131,7 @@ class RepairContext:
         found_stops = self._stops.get(categories)
         if found_stops is None:
             found_stops = self._stops[categories] = set()
-            words, masks, heads, mask = self.words, self.masks, self.f.heads, bits(*categories)
+            words, masks, heads, mask = self.words, self.masks, self.features.heads, bits(*categories)
             for i in range(len(words)):
                 if (masks[i] | heads[i]) & mask:
                     found = self.lexicon.match(words, i, categories)

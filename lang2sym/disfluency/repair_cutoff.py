@@ -11,7 +11,7 @@ from .repair_context import RepairContext
 def cutoffs(ctx: RepairContext, word_ids: list[int], used: set[int]) -> list[RawRepair]:
     """The cut-off repairs among the words ``word_ids`` (token indices), none in ``used``."""
     repairs = []
-    words, sent_start, masks, heads = ctx.words, ctx.sent_start, ctx.masks, ctx.f.heads
+    words, sent_start, masks, heads = ctx.words, ctx.sent_start, ctx.masks, ctx.features.heads
     for n, i in enumerate(word_ids):
         if not (masks[i] | heads[i]) & CUTOFF or i in used:
             continue

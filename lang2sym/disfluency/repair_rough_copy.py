@@ -59,7 +59,7 @@ def _candidates(ctx: RepairContext, words: list[str], word_ids: list[int]) -> li
                 out.add(n)
                 break
             j = nxt[j]
-    if ctx.f.present & WH:
+    if ctx.features.present & WH:
         wh = [k for k, i in enumerate(word_ids) if ctx.masks[i] & WH]
         for j, a in enumerate(wh):
             if any(2 <= b - a <= ROUGH_MAX for b in wh[j + 1 : j + ROUGH_MAX]):

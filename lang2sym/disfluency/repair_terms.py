@@ -53,7 +53,7 @@ class _TermSearch:
         after a filler, a wh-word (a question begun again), a name or a number (a substitution). Every other
         position is passed over by :meth:`find` at once."""
         ctx, ids = self.ctx, self.word_ids
-        masks, heads = ctx.masks, ctx.f.heads
+        masks, heads = ctx.masks, ctx.features.heads
         out = {k for k, i in enumerate(ids) if (masks[i] | heads[i]) & EDITING_TERM}
         for filler in ctx.fillers:
             k = bisect_right(ids, filler)

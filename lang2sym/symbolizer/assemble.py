@@ -193,7 +193,7 @@ class _Targets:
     over all of them."""
 
     def __init__(self, f: TokenFeatures, phrases: list[Phrase], removed: set[int], words: _ClauseWords):
-        self.f = f
+        self.features = f
         self.words = words
         self.phrases = phrases
         self.by_position = sorted(range(len(phrases)), key=lambda k: phrases[k].first)
@@ -264,7 +264,7 @@ class _Targets:
 
     def _back_from(self, j: int, start: int, count: int) -> list[int]:
         """The phrase at position ``j`` and the ``count - 1`` before it in the sentence of token ``start``."""
-        opens = self.f.sent_start[start]
+        opens = self.features.sent_start[start]
         return [self.by_position[i] for i in range(max(j - count + 1, 0), j + 1) if self.starts[i] >= opens]
 
     def _forward(self, cue: RawCue, scope_ends: list[int]) -> list[int]:
@@ -297,7 +297,7 @@ class _Targets:
 
     def _boundary_follows(self, end: int) -> bool:
         """End of text, a sentence end, or (a comma and) "and"/"then" after ``end``."""
-        f, connective, sentence_end = self.f, self.words.connective, self.words.sentence_end
+        f, connective, sentence_end = self.features, self.words.connective, self.words.sentence_end
         n = len(f)
         i = self.tokens.next_kept[end]
         if i >= n or f.texts[i] in sentence_end or f.sent_start[i] == i:
@@ -315,7 +315,7 @@ class _TokenIndex:
     mypyc it computes on every access, which made assembly quadratic.)"""
 
     def __init__(self, f: TokenFeatures, removed: set[int], clause_words: frozenset[str]):
-        self.f, self.removed, self.clause_words = f, removed, clause_words
+        self.features, self.removed, self.clause_words = f, removed, clause_words
         self._sentence_end: list[int] | None = None
         self._last_boundary: list[int] | None = None
         self._last_word: list[int] | None = None
@@ -326,7 +326,7 @@ class _TokenIndex:
     def sentence_end(self) -> list[int]:
         """[i] = the index just after the last token of token ``i``'s sentence (where the next one opens)."""
         if self._sentence_end is None:
-            f = self.f
+            f = self.features
             opens = first_from([start == j for j, start in enumerate(f.sent_start)])
             self._sentence_end = [*opens[1:], len(f)]
         return self._sentence_end
@@ -335,7 +335,7 @@ class _TokenIndex:
     def last_boundary(self) -> list[int]:
         """[i] = the last kept token before ``i`` that is punctuation or a clause word, or -1."""
         if self._last_boundary is None:
-            f, removed, clause_words = self.f, self.removed, self.clause_words
+            f, removed, clause_words = self.features, self.removed, self.clause_words
             self._last_boundary = last_before(
                 [
                     j not in removed and bool(mask & PUNCT or f.norms[j] in clause_words)
@@ -348,7 +348,7 @@ class _TokenIndex:
     def last_word(self) -> list[int]:
         """[i] = the last kept token before ``i`` that is not punctuation, or -1."""
         if self._last_word is None:
-            f, removed = self.f, self.removed
+            f, removed = self.features, self.removed
             self._last_word = last_before(
                 [j not in removed and not mask & PUNCT for j, mask in enumerate(f.masks)]
             )
@@ -358,7 +358,7 @@ class _TokenIndex:
     def next_kept(self) -> list[int]:
         """[i] = the first token from ``i`` on that is kept and not whitespace, or ``len(f)``."""
         if self._next_kept is None:
-            f, removed = self.f, self.removed
+            f, removed = self.features, self.removed
             self._next_kept = first_from(
                 [j not in removed and not mask & SPACE for j, mask in enumerate(f.masks)]
             )
@@ -368,5 +368,5 @@ class _TokenIndex:
     def next_unremoved(self) -> list[int]:
         """[i] = the first token from ``i`` on that is kept, or ``len(f)``."""
         if self._next_unremoved is None:
-            self._next_unremoved = first_from([j not in self.removed for j in range(len(self.f))])
+            self._next_unremoved = first_from([j not in self.removed for j in range(len(self.features))])
         return self._next_unremoved
