@@ -16,7 +16,7 @@ from lang2sym.trust import TrustConfig
 
 from .batch import dumps, output_record
 from .errors import fail
-from .output import output_stream, progress, summary
+from .output import check_outputs, output_stream, progress, summary
 from .records import InputError, Record, input_format, open_input, read_records
 
 #: A recording's own fields in a manifest row; every other field is carried into its record.
@@ -69,8 +69,10 @@ def analyze_command(
     record); 2 the input could not be read or the options are wrong.
     """
     files = files or []
-    if bool(files) == (manifest is not None):
-        fail("give FILE... or --manifest M (not both)")
+    if not files and manifest is None:
+        fail("give the recordings to analyze: FILE... or --manifest M (see lang2sym analyze --help)")
+    if files and manifest is not None:
+        fail("give FILE... or --manifest M, not both")
     given = [
         name
         for name, v in (
@@ -88,14 +90,17 @@ def analyze_command(
         fail(f"--format {fmt!r} is not 'table' or 'json'")
     if plot is not None and len(files) != 1:
         fail("--plot draws one recording: give exactly one FILE")
+    check_outputs({"--output": output, "--plot": plot}, [*files, transcript_file, words, manifest])
     if transcript_file is not None:
         transcript = _read_transcript(transcript_file)
     symbolizer = _symbolizer(min_pause)
     if len(files) == 1:
         _one(symbolizer, files[0], transcript, words, fmt, output, plot)
         return
-    rows, total = (_file_rows(files), len(files)) if files else _manifest_rows(manifest)
-    with output_stream(output) as out, progress(total, "analyzing", minimum=2) as advance:
+    rows = list(_file_rows(files) if files else _manifest_rows(manifest))  # small: paths, not audio
+    recordings = [p for _, _, r in rows if not isinstance(r, str) for p in (r.source, r.words)]
+    check_outputs({"--output": output}, [p for p in recordings if isinstance(p, str | Path)])
+    with output_stream(output) as out, progress(len(rows), "analyzing", minimum=2) as advance:
         n, bad = _batch(symbolizer, rows, out, advance)
     summary(n, bad)
 
@@ -165,14 +170,16 @@ def _file_rows(files: list[str]) -> Iterator[Row]:
         yield k, {}, AudioRequest(file)
 
 
-def _manifest_rows(manifest: str) -> tuple[Iterator[Row], int]:
-    """The manifest's rows as requests (a bad row gets its message instead) and how many lines it has. Exit
-    2 if it cannot be read: it is checked whole before any row is used, as ``symbolize`` checks its input."""
+def _manifest_rows(manifest: str) -> Iterator[Row]:
+    """The manifest's rows as requests (a bad row gets its message instead). Exit 2 if it cannot be read:
+    it is checked whole before any row is used, as ``symbolize`` checks its input."""
     try:
         fmt = input_format(manifest, None)
         source = open_input(manifest, sys.stdin.buffer)
     except InputError as exc:
         fail(f"--manifest {exc}")
+    if manifest == "-":
+        fmt = _stdin_format(source.stream)
     base = Path(manifest).parent if manifest != "-" else Path(".")
 
     def rows() -> Iterator[Row]:
@@ -185,7 +192,14 @@ def _manifest_rows(manifest: str) -> tuple[Iterator[Row], int]:
                 elif record.text.strip():
                     yield record.line, {}, _request({"audio": record.text.strip()}, base)
 
-    return rows(), source.lines
+    return rows()
+
+
+def _stdin_format(stream: IO[str]) -> str:
+    """A manifest on stdin is JSON Lines when its first line is an object, else a file name a line."""
+    head = stream.read(4096)
+    stream.seek(0)
+    return "jsonl" if head.lstrip().startswith("{") else "txt"
 
 
 def _request(fields: dict[str, Any], base: Path):

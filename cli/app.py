@@ -17,6 +17,7 @@ from typer.core import TyperGroup
 
 from .analyze_cmd import analyze_command
 from .dataset_cmd import dataset_app
+from .errors import missing_extra
 from .eval_cmd import eval_app
 from .sim_cmd import sim_app
 from .symbolize_cmd import symbolize_command
@@ -25,9 +26,11 @@ EXIT_BROKEN_PIPE = 128 + 13  # what a shell reports for a process killed by SIGP
 
 
 class _RootGroup(TyperGroup):
-    """The root command: a closed stdout pipe ends any command quietly, with the shell's exit code."""
+    """The root command: a closed stdout pipe ends any command quietly, with the shell's exit code; a
+    missing optional extra is one line naming the install command (exit 2), whichever command met it."""
 
     def invoke(self, ctx):
+        command = self._command_path(ctx)
         try:
             try:
                 return super().invoke(ctx)
@@ -36,6 +39,22 @@ class _RootGroup(TyperGroup):
         except BrokenPipeError:
             _silence_stdout()
             raise typer.Exit(EXIT_BROKEN_PIPE) from None
+        except ModuleNotFoundError as exc:
+            missing_extra(exc, command)
+
+    def _command_path(self, ctx) -> str:
+        """``lang2sym sim train``: the (sub)commands named on the command line (read before invoke uses
+        them up)."""
+        # click keeps the command words in _protected_args (protected_args before click 8.2)
+        words = getattr(ctx, "_protected_args", None) or getattr(ctx, "protected_args", None) or []
+        names, group, args = ["lang2sym"], self, [*words, *ctx.args]
+        while args and hasattr(group, "resolve_command"):
+            try:
+                name, group, args = group.resolve_command(ctx, args)
+            except Exception:  # an unknown command: click says so itself
+                break
+            names.append(name or "")
+        return " ".join(names)
 
 
 def _silence_stdout() -> None:

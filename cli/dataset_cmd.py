@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from .errors import fail
+from .output import check_outputs
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -30,6 +31,17 @@ DataOption = Annotated[
 
 def _where(path: Path | None) -> str:
     return str(path) if path is not None else "the shipped dataset"
+
+
+def _dataset_files(path: Path | None) -> list[Path]:
+    """What a command reading the dataset at ``path`` reads (a folder stands for its files), so that no
+    output replaces it: the shipped data too, which is a folder of the checkout in an editable install."""
+    from lang2sym.datasets.reading import data_root
+
+    if path is not None:
+        return [path]
+    root = Path(str(data_root()))
+    return [root] if root.is_dir() else []
 
 
 # -- validate ----------------------------------------------------------------------------------------------
@@ -198,6 +210,7 @@ def show(
 
     if (entry_id is None) == (floorplan is None):
         fail("give either an entry ID or --floorplan NAME (one of them)")
+    check_outputs({"--out": out}, _dataset_files(path))
     entry = None
     try:
         if entry_id is not None:
@@ -220,8 +233,6 @@ def show(
 def _save(figure: Figure, out: Path) -> None:
     from lang2sym.io.atomic import save_figure
 
-    if not out.parent.is_dir():
-        fail(f"--out {out}: directory {out.parent} does not exist")
     try:
         save_figure(figure, out, dpi=150, bbox_inches="tight")
     except ValueError as exc:
@@ -257,11 +268,15 @@ def generate(
     from lang2sym.realizer.templates import GenerationError, generate, read_inputs, write_entries
 
     try:
+        root = dataset_root(path)
         if out is None:
-            default = dataset_root(path).joinpath("guidance", "template.jsonl")
+            default = root.joinpath("guidance", "template.jsonl")
             if not isinstance(default, Path):
                 fail(f"{_where(path)} is not a directory that can be written to; give --out FILE")
             out = default
+        # what generate reads: the floor plans and the splits (it writes guidance/template.jsonl itself)
+        read = [Path(str(root.joinpath(name))) for name in ("floorplans", "splits.json")]
+        check_outputs({"--out": out}, read)
         plans, splits = read_inputs(path)
         entries = generate(plans, splits, n, seed)
     except DatasetError as exc:

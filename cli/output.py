@@ -3,14 +3,17 @@ its closing count: one copy for every command that writes records."""
 
 from __future__ import annotations
 
+import os
+import stat
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from typing import IO
 
 import typer
 
-from lang2sym.io.atomic import Terminated, atomic_write, replaced_atomically
+from lang2sym.io.atomic import Terminated, atomic_write, file_identity, replaced_atomically
 
 from .errors import fail, say
 
@@ -39,6 +42,57 @@ def output_stream(path: str | None) -> Iterator[IO[str]]:
         if to_stdout:
             raise
         fail(f"--output {path}: cannot write there: {exc.strerror or exc}")
+
+
+OutputPath = str | os.PathLike | None
+
+
+def check_outputs(files: dict[str, OutputPath], inputs: Iterable[OutputPath] = ()) -> None:
+    """Refuse (exit 2), before any work is done, an output that would lose data or fail late: ``files``
+    maps each output option (``--output``) to its path (None or ``-``: stdout). An output that is one of
+    the ``inputs`` (the same file, through symlinks and hard links; a directory stands for every file in
+    it), that is a directory, or whose directory does not exist, is an error naming the option."""
+    read = _identities(inputs)
+    written: dict[str, str] = {}
+    for option, path in files.items():
+        if path is None or path == "-":
+            if _stdout_identity() in read:
+                fail(f"stdout is redirected to one of the input files; write to another file ({option} FILE)")
+            continue
+        where = f"{option} {path}"
+        if file_identity(path) in read:
+            fail(f"{where} is one of the input files: writing there would replace it; choose another file")
+        if os.path.isdir(path):
+            fail(f"{where} is a directory; give a file name")
+        parent = Path(path).parent
+        if not parent.is_dir():
+            fail(f"{where}: directory {parent} does not exist")
+        real = os.path.realpath(path)
+        if real in written and replaced_atomically(path):
+            fail(f"{where} is also {written[real]}: give each output its own file")
+        written[real] = option
+
+
+def _identities(paths: Iterable[OutputPath]) -> set[tuple[int, int]]:
+    """The identities of the files ``paths`` name; a directory's files (recursively) stand in for it."""
+    found = set()
+    for path in paths:
+        if path is None or path == "-":
+            continue
+        if os.path.isdir(path):
+            found.update(_identities(p for p in Path(path).rglob("*") if p.is_file()))
+        elif os.path.isfile(path) and (identity := file_identity(path)) is not None:
+            found.add(identity)  # regular files only: reading and writing /dev/null loses nothing
+    return found
+
+
+def _stdout_identity() -> tuple[int, int] | None:
+    """stdout's file when it is a regular file (``> out.jsonl``), else None."""
+    try:
+        st = os.fstat(sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # no descriptor (a test runner's buffer)
+        return None
+    return (st.st_dev, st.st_ino) if stat.S_ISREG(st.st_mode) else None
 
 
 @contextmanager

@@ -12,7 +12,8 @@ from typing import Annotated
 
 import typer
 
-from .errors import fail
+from .errors import fail, failing_on
+from .output import check_outputs
 
 sim_app = typer.Typer(
     help="TrustNav: a robot learns how far to trust bystanders' spoken directions (PPO; the sim extra).",
@@ -39,6 +40,13 @@ HearingOption = Annotated[
         "and confidences (ablation, faster).",
     ),
 ]
+
+
+def _check_seed(seed: int) -> None:
+    from lang2sym.sim.train import check_seed
+
+    with failing_on(ValueError, prefix="--seed: "):
+        check_seed(seed)
 
 
 def _env_config(profile: str, mode: str, hearing: str, **options):
@@ -71,19 +79,29 @@ def train_command(
     ] = "sampled",
     threads: Annotated[int, typer.Option("--threads", min=1, help="torch threads.")] = 1,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="Show a progress bar.")] = True,
+    overwrite: Annotated[
+        bool, typer.Option("--overwrite", help="Replace the run already in --out (when training has ended).")
+    ] = False,
 ) -> None:
-    """Train PPO; save the model, config.json and the training logs in --out."""
+    """Train PPO; save the model, config.json and the training logs in --out.
+
+    The run is written into a temporary folder beside --out and renamed at the end: an interrupted or failed
+    run leaves an existing --out as it was, and no partial folder.
+    """
     from dataclasses import replace
 
     from lang2sym.sim.rewards import RewardConfig
+    from lang2sym.sim.runs import RunError, check_new_run
     from lang2sym.sim.train import PPOSettings, train
 
+    _check_seed(seed)
     reward = RewardConfig() if trust_reward else replace(RewardConfig(), w_o=0.0)
     config = _env_config(profile, mode, hearing, reward=reward, start_target=start_target)
-    if out.exists() and not out.is_dir():
-        fail(f"--out {out} exists and is not a directory")
+    with failing_on(RunError, prefix="--out "):
+        check_new_run(out, overwrite)  # before the training, not after it
     settings = replace(PPOSettings(), n_envs=n_envs, torch_threads=threads)
-    saved = train(out, config, timesteps, seed, settings, progress=progress)
+    with failing_on(RunError, prefix="--out "):
+        saved = train(out, config, timesteps, seed, settings, progress=progress, overwrite=overwrite)
     typer.echo(
         f"trained {saved['timesteps']:,} steps in {saved['train_seconds']:.1f} s "
         f"({saved['steps_per_second']:,.0f} steps/s, {saved['episodes']:,} episodes); saved {out}/"
@@ -121,6 +139,7 @@ def evaluate_command(
 
     if decode not in DECODINGS:  # refused for a baseline too, where it would do nothing
         fail(f"--decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
+    _check_seed(seed)
     from lang2sym.sim.train import build_env
 
     overrides = {
@@ -134,6 +153,8 @@ def evaluate_command(
             fail(str(exc))
         env_cfg = {**config["env"], **overrides}
         agent = LearnedPolicy(model, decode=decode)
+        with failing_on(TypeError, ValueError, KeyError, prefix=f"{policy}: config.json is not a run's: "):
+            build_env(env_cfg).close()
     else:
         try:
             agent = make_policy(policy, seed)
@@ -169,6 +190,7 @@ def plot_command(
     from lang2sym.sim.plotting import plot_run
     from lang2sym.sim.runs import RunError
 
+    check_outputs({"--out": out}, [run])
     try:
         plot_run(run, out, window)
     except RunError as exc:

@@ -14,7 +14,7 @@ from lang2sym.trust import TrustConfig
 
 from .batch import dumps, symbolize_chunks, write_chunks
 from .errors import fail
-from .output import output_stream, progress, summary
+from .output import check_outputs, output_stream, progress, summary
 from .records import FORMATS, InputError, input_format, open_input, read_records
 from .rule_options import rule_set
 
@@ -95,6 +95,7 @@ def symbolize_command(
         fail("--n-process is for --input FILE, not for one TEXT")
     if html is not None and input is not None:
         fail("--html shows one TEXT; for many texts use lang2sym.html_view.write_page from Python")
+    check_outputs({"--output": output, "--html": html}, [input, rules, *(add_rules or [])])
     symbolizer = _symbolizer(a_hes, a_rep, a_unc, rule_set(rules, add_rules or [], remove_rule or []))
     if text is not None:
         to_terminal = output in (None, "-") and sys.stdout.isatty()

@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
 from . import sphinx
 from .align import Heard
 
 
-@lru_cache(maxsize=1)
+@sphinx.per_thread
 def recognizer():
     """The decoder with the domain LM and its dictionary (built and cached on first use; see
     :mod:`.domain_lm`). Its search settings are pocketsphinx's defaults: none of language weight, insertion

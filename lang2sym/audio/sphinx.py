@@ -1,4 +1,4 @@
-"""The pocketsphinx decoders (built once per process), their input format and their word segments.
+"""The pocketsphinx decoders (built once per thread), their input format and their word segments.
 
 pocketsphinx 5 ships the English acoustic model and dictionary in its wheel: nothing is downloaded. The
 aligners start with an empty dictionary and learn each transcript word from :mod:`.lexicon` when it is
@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import os
 import re
-from functools import lru_cache
+import threading
+from collections.abc import Callable
+from functools import wraps
+from typing import TypeVar
 
 import numpy as np
 
@@ -40,7 +43,27 @@ _LETTER_PHONES = dict(
 )
 
 
-@lru_cache(maxsize=2)
+T = TypeVar("T")
+_BUILDING = threading.Lock()  # one decoder built at a time: the first build also writes the domain LM
+
+
+def per_thread(build: Callable[..., T]) -> Callable[..., T]:
+    """Cache ``build(*args)`` per thread: a pocketsphinx Decoder holds one utterance's search state, and two
+    threads decoding on one crashed the process (SIGSEGV), so each thread gets its own decoders."""
+    local = threading.local()
+
+    @wraps(build)
+    def get(*args):
+        cache = local.__dict__.setdefault("decoders", {})
+        if args not in cache:
+            with _BUILDING:
+                cache[args] = build(*args)
+        return cache[args]
+
+    return get
+
+
+@per_thread
 def aligner(strict: bool = True):
     """A decoder without a language model, for grammars and alignment.
 

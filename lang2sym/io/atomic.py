@@ -61,7 +61,7 @@ def atomic_write(
         with open(target, mode, **text) as out:
             yield out
         return
-    with _fatal_signals_raise():
+    with fatal_signals_raise():
         tmp = target.with_name(f".{target.name}.{secrets.token_hex(4)}.tmp")
         try:
             try:
@@ -103,6 +103,16 @@ def _descriptor_named(path: Path) -> int | None:
     return int(match.group(1)) if match else None
 
 
+def file_identity(path: str | os.PathLike) -> tuple[int, int] | None:
+    """(device, inode) of the file ``path`` names, symlinks followed: two paths with the same identity are
+    the same file (hard links too). None for a path that does not exist or cannot be looked at."""
+    try:
+        st = os.stat(path)
+    except (OSError, TypeError, ValueError):  # TypeError: not a path at all (an in-memory recording)
+        return None
+    return st.st_dev, st.st_ino
+
+
 def replaced_atomically(path: str | os.PathLike) -> bool:
     """Whether :func:`atomic_write` replaces ``path`` atomically: a regular file (no symlink) or nothing."""
     try:
@@ -112,8 +122,9 @@ def replaced_atomically(path: str | os.PathLike) -> bool:
 
 
 @contextmanager
-def _fatal_signals_raise() -> Iterator[None]:
-    """Turn SIGTERM/SIGHUP into :class:`Terminated` for the block, where the default handler would kill."""
+def fatal_signals_raise() -> Iterator[None]:
+    """Turn SIGTERM/SIGHUP into :class:`Terminated` for the block, where the default handler would kill
+    (so that the block's clean-up runs: a temporary file or folder is removed)."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -7,7 +7,7 @@ from typing import Any
 
 from stable_baselines3.common.callbacks import BaseCallback
 
-from lang2sym.sim.runs import write_log
+from lang2sym.sim.runs import append_log
 
 
 def log_row(timesteps: int, episode: int, summary: dict[str, Any]) -> dict[str, Any]:
@@ -28,8 +28,9 @@ def log_row(timesteps: int, episode: int, summary: dict[str, Any]) -> dict[str, 
 class TrustLogCallback(BaseCallback):
     """Logs every finished episode's reward, success and mean tau_r / tau_h (over its guided decisions).
 
-    Rows go to ``self.rows`` and, at the end of each rollout and of training, to the CSV ``log_path``
-    (written atomically); rollout means go to the SB3 logger as ``trust/*``.
+    Rows go to ``self.rows`` and, at the end of each rollout and of training, are appended to the CSV
+    ``log_path`` (inside the run's temporary folder: see :func:`lang2sym.sim.runs.new_run`); rollout means
+    go to the SB3 logger as ``trust/*``.
     """
 
     def __init__(self, log_path: str | Path | None = None, verbose: int = 0):
@@ -37,6 +38,7 @@ class TrustLogCallback(BaseCallback):
         self.log_path = log_path
         self.rows: list[dict[str, Any]] = []
         self._rollout_start = 0
+        self._saved = 0  # rows already in the log file
 
     def _on_step(self) -> bool:
         for done, info in zip(self.locals["dones"], self.locals["infos"], strict=True):
@@ -60,4 +62,5 @@ class TrustLogCallback(BaseCallback):
 
     def _save(self) -> None:
         if self.log_path is not None:
-            write_log(self.log_path, self.rows)
+            append_log(self.log_path, self.rows[self._saved :])
+            self._saved = len(self.rows)

@@ -22,7 +22,16 @@ from lang2sym.sim.env import TrustNavEnv
 from lang2sym.sim.policies import RandomPolicy
 from lang2sym.sim.profiles import get_profile
 from lang2sym.sim.rewards import RewardConfig
-from lang2sym.sim.runs import CONFIG, MODEL, RANDOM_LOG, TRAINING_LOG, write_bytes, write_json, write_log
+from lang2sym.sim.runs import (
+    CONFIG,
+    MODEL,
+    RANDOM_LOG,
+    TRAINING_LOG,
+    new_run,
+    write_bytes,
+    write_json,
+    write_log,
+)
 from lang2sym.sim.world import WorldConfig
 
 
@@ -78,6 +87,17 @@ def build_env(config: dict[str, Any], **overrides: Any) -> TrustNavEnv:
     return TrustNavEnv(**kwargs)
 
 
+#: Seeds go to numpy's legacy seeding (below 2**32) with the env index added: 0..MAX_SEED is safe.
+MAX_SEED = 2**31 - 1
+
+
+def check_seed(seed: int) -> int:
+    """``seed`` if it is an int in 0..MAX_SEED; else a ValueError saying so."""
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"the seed must be an integer from 0 to {MAX_SEED}, got {seed!r}")
+    return seed
+
+
 def train(
     out: str | Path,
     env: dict[str, Any],
@@ -85,21 +105,29 @@ def train(
     seed: int = 0,
     settings: PPOSettings | None = None,
     progress: bool = True,
+    overwrite: bool = False,
 ) -> dict[str, Any]:
     """Train PPO for ``timesteps`` steps on the env described by ``env`` (see :func:`env_config`); save the
     model, config and training log in ``out``, plus a random-exploration log over as many steps. Returns
-    the saved config."""
+    the saved config. The run is written as a unit (:func:`lang2sym.sim.runs.new_run`): a folder ``out``
+    that already holds files is a RunError unless ``overwrite``; a failed or interrupted run leaves it as it
+    was."""
+    if timesteps < 1:
+        raise ValueError(f"timesteps must be >= 1, got {timesteps}")
+    check_seed(seed)
+    build_env(env).close()  # fail fast on bad arguments, before a folder is made
+    with new_run(out, overwrite) as folder:
+        return _train_into(folder, env, timesteps, seed, settings or PPOSettings(), progress)
+
+
+def _train_into(
+    out: Path, env: dict[str, Any], timesteps: int, seed: int, settings: PPOSettings, progress: bool
+) -> dict[str, Any]:
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
 
-    if timesteps < 1:
-        raise ValueError(f"timesteps must be >= 1, got {timesteps}")
-    settings = settings or PPOSettings()
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(settings.torch_threads)
-    build_env(env).close()  # fail fast on bad arguments, before workers start
     venv = make_vec_env(lambda: build_env(env), n_envs=settings.n_envs, seed=seed)
     model = PPO(
         "MlpPolicy",
