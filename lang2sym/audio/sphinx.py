@@ -112,7 +112,12 @@ def pcm16(samples: np.ndarray) -> bytes:
 
 
 def decode(decoder, samples: np.ndarray) -> list[WordTiming] | None:
-    """Run the decoder's active search over the whole utterance; the words (fillers kept), or None."""
+    """Run the decoder's active search over the whole utterance; the words (fillers kept), or None.
+
+    The feature front end starts afresh each time (``reinit_feat``: 0.1 ms): it carries its cepstral mean
+    and its dither noise from one utterance into the next, so that a result depended on what the decoder
+    (or this thread's decoder) had decoded before it."""
+    decoder.reinit_feat()
     decoder.start_utt()
     decoder.process_raw(pcm16(samples), full_utt=True)
     decoder.end_utt()

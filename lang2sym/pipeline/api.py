@@ -13,7 +13,7 @@ from pathlib import Path
 from ..guidance import Guidance
 from ..rules.ruleset import RuleSet
 from ..trust import TrustConfig
-from ._spacy import import_spacy
+from ._spacy import LOCK, import_spacy
 
 #: Longest text accepted, in characters. Guidance is a few sentences; a longer text is almost surely a whole
 #: transcript pasted by mistake, and refusing it keeps batch jobs from stalling on it.
@@ -31,10 +31,13 @@ def build_pipeline(config: TrustConfig | None = None, rules: RuleSet | str | Pat
     sentencizer would (:mod:`lang2sym.pipeline.features`), without writing them on the Doc, at a fraction of
     its cost. Add one (``nlp.add_pipe("sentencizer", first=True)``) to have ``doc.sents``; the results stay
     the same."""
-    spacy = import_spacy()
+    with LOCK:  # one thread at a time: the first build imports spaCy's language data (pipeline/_spacy.py)
+        return _build_pipeline(import_spacy(), config or TrustConfig(), rules)
+
+
+def _build_pipeline(spacy, config: TrustConfig, rules: RuleSet | str | Path | None):
     from . import components, tokenizer
 
-    config = config or TrustConfig()
     nlp = spacy.blank("en", config=tokenizer.CONFIG)
     trust = {"trust": components.trust_config(config)}
     nlp.add_pipe("lang2sym_hesitation", config=trust)
