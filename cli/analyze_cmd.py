@@ -70,7 +70,7 @@ def analyze_command(
     """
     files = files or []
     if not files and manifest is None:
-        fail("give the recordings to analyze: FILE... or --manifest M (see lang2sym analyze --help)")
+        fail("give FILE... or --manifest M: the recordings to analyze (see lang2sym analyze --help)")
     if files and manifest is not None:
         fail("give FILE... or --manifest M, not both")
     given = [

@@ -276,7 +276,7 @@ def generate(
             out = default
         # what generate reads: the floor plans and the splits (it writes guidance/template.jsonl itself)
         read = [Path(str(root.joinpath(name))) for name in ("floorplans", "splits.json")]
-        check_outputs({"--out": out}, read)
+        check_outputs({"--out": out}, read, parents=False)  # write_entries makes the folder
         plans, splits = read_inputs(path)
         entries = generate(plans, splits, n, seed)
     except DatasetError as exc:

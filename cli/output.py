@@ -47,11 +47,14 @@ def output_stream(path: str | None) -> Iterator[IO[str]]:
 OutputPath = str | os.PathLike | None
 
 
-def check_outputs(files: dict[str, OutputPath], inputs: Iterable[OutputPath] = ()) -> None:
+def check_outputs(
+    files: dict[str, OutputPath], inputs: Iterable[OutputPath] = (), parents: bool = True
+) -> None:
     """Refuse (exit 2), before any work is done, an output that would lose data or fail late: ``files``
     maps each output option (``--output``) to its path (None or ``-``: stdout). An output that is one of
     the ``inputs`` (the same file, through symlinks and hard links; a directory stands for every file in
-    it), that is a directory, or whose directory does not exist, is an error naming the option."""
+    it), that is a directory, or whose directory does not exist (unless not ``parents``: the command makes
+    it), is an error naming the option."""
     read = _identities(inputs)
     written: dict[str, str] = {}
     for option, path in files.items():
@@ -65,7 +68,7 @@ def check_outputs(files: dict[str, OutputPath], inputs: Iterable[OutputPath] = (
         if os.path.isdir(path):
             fail(f"{where} is a directory; give a file name")
         parent = Path(path).parent
-        if not parent.is_dir():
+        if parents and not parent.is_dir():
             fail(f"{where}: directory {parent} does not exist")
         real = os.path.realpath(path)
         if real in written and replaced_atomically(path):

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
-from .pipeline.api import MAX_CHARS, Symbolizer
+from .pipeline.api import Symbolizer
 from .trust import TrustConfig
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -45,8 +45,8 @@ def symbolize_frame(
     ``text`` names the column of guidance. The values are those of the CLI's JSON record
     (:meth:`~lang2sym.guidance.Guidance.to_dict`): ``symbols`` a list of str, ``confidence`` a list of float,
     ``tau_h`` a float (NaN when there are no symbols: pandas' null, never 0), ``n_symbols`` an int, ``cues``
-    a list of dicts (as in the dataset's ``cues`` column). A row whose text is missing, not a string or longer
-    than ``lang2sym.MAX_CHARS`` gets the reason in ``error`` (None otherwise), empty lists, tau_h NaN and
+    a list of dicts (as in the dataset's ``cues`` column). A row whose text is missing or not a string gets
+    the reason in ``error`` (None otherwise), empty lists, tau_h NaN and
     n_symbols 0; the other rows go on. The input frame is not changed; its index and columns are kept.
 
     ``symbolizer`` is used as given (one process). Otherwise a Symbolizer is built from ``config`` and
@@ -121,9 +121,7 @@ def _output_names(df: pd.DataFrame, text: str, prefix: str) -> dict[str, str]:
 def _problem(value: object) -> str | None:
     """Why a cell cannot be symbolized, or None."""
     if isinstance(value, str):
-        if len(value) > MAX_CHARS:
-            return f"text has {len(value)} characters; the limit is {MAX_CHARS}"
-        return None
+        return None  # a long text is read in parts (lang2sym.pipeline.text_input), not refused
     if value is None or value is pd.NA or (isinstance(value, float) and math.isnan(value)):
         return "text is missing"
     return f"text must be a string, got {type(value).__name__}"

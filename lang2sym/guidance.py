@@ -274,6 +274,8 @@ class Guidance:
     """Symbolized guidance. ``tau_h`` is the mean symbol confidence, or None when there are no symbols.
 
     ``audio`` is set only for guidance analysed from a recording (see :func:`lang2sym.analyze_audio`).
+    ``notes`` say what was done to read the text (normalised, read in parts:
+    :mod:`lang2sym.pipeline.text_input`); spans always refer to ``text``, the text as given.
     """
 
     text: str
@@ -283,6 +285,7 @@ class Guidance:
     fluent_text: str = ""
     tau_h: float | None = field(default=None)
     audio: AudioInfo | None = None
+    notes: tuple[str, ...] = ()
 
     def __init__(
         self,
@@ -293,6 +296,7 @@ class Guidance:
         fluent_text: str = "",
         tau_h: float | None = None,
         audio: AudioInfo | None = None,
+        notes: tuple[str, ...] = (),
     ) -> None:
         # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "text", text)
@@ -302,6 +306,7 @@ class Guidance:
         object.__setattr__(self, "fluent_text", fluent_text)
         object.__setattr__(self, "tau_h", tau_h)
         object.__setattr__(self, "audio", audio)
+        object.__setattr__(self, "notes", notes)
 
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
@@ -329,6 +334,8 @@ class Guidance:
         }
         if self.audio is not None:  # text guidance keeps the record it always had
             out["audio"] = self.audio.to_dict()
+        if self.notes:
+            out["notes"] = list(self.notes)
         return out
 
     def to_html(self, config: TrustConfig | None = None) -> str:

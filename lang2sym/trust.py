@@ -4,6 +4,7 @@ confidences from gold cues, tau_h rounded to 4 decimals). The affect defaults li
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
 
@@ -36,9 +37,10 @@ class TrustConfig:
         if (
             isinstance(self.min_pause_s, bool)
             or not isinstance(self.min_pause_s, int | float)
-            or self.min_pause_s < 0
+            or not 0 <= self.min_pause_s < math.inf  # NaN too: every comparison with it is false
         ):
-            raise ValueError(f"TrustConfig.min_pause_s must be a number >= 0, got {self.min_pause_s!r}")
+            problem = f"must be a finite number >= 0, got {self.min_pause_s!r}"
+            raise ValueError(f"TrustConfig.min_pause_s {problem}")
 
     def affect(self, cue_type: str) -> float:
         """The multiplier of one cue type (repair and repetition share A_rep)."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -59,12 +60,21 @@ def load_audio(source: Any, name: str | None = None) -> Audio:
 def _read_file(path: Path, label: str) -> tuple[np.ndarray, int]:
     import soundfile as sf
 
-    if not path.exists():
-        raise AudioError(f"{label}: no such file")
-    if path.is_dir():
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise AudioError(f"{label}: no such file") from None
+    except OSError as exc:
+        raise AudioError(f"{label}: cannot read: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(st.st_mode):
         raise AudioError(f"{label}: is a directory, not an audio file")
-    if path.stat().st_size == 0:
+    if not stat.S_ISREG(st.st_mode):  # /dev/zero would be read for ever, a FIFO cannot be read twice
+        kind = "a FIFO (named pipe)" if stat.S_ISFIFO(st.st_mode) else "a device or socket"
+        raise AudioError(f"{label}: is {kind}, not a regular file; save the audio to a file first")
+    if st.st_size == 0:
         raise AudioError(f"{label}: is empty (0 bytes)")
+    if not os.access(path, os.R_OK):  # libsndfile says only "System error."
+        raise AudioError(f"{label}: cannot read: permission denied")
     try:
         info = sf.info(str(path))
         samples, rate = sf.read(str(path), dtype="float32", always_2d=True)
@@ -101,10 +111,31 @@ def _from_pair(pair: tuple, label: str) -> tuple[np.ndarray, int]:
             f"{label}: samples must be a 1-D (mono) or 2-D (frames x channels) array of numbers, "
             f"got dtype {array.dtype} with {array.ndim} dimensions"
         )
-    if array.dtype.kind in "iu":  # integer PCM: scale to [-1, 1]
-        array = array.astype(np.float32) / float(np.iinfo(array.dtype).max)
-    array = array.astype(np.float32, copy=False)
+    array = _pcm_scaled(array, label)
+    if array.ndim == 2 and array.shape[0] < array.shape[1]:
+        array = array.T  # channels first, (2, N) as librosa and torchaudio give it: no recording has more
+        # channels than frames
     return (array[:, None] if array.ndim == 1 else array), int(rate)
+
+
+def _pcm_scaled(array: np.ndarray, label: str) -> np.ndarray:
+    """Samples as float32 in [-1, 1]. Integer PCM is scaled by its format's range: int8/16/32 by the type's,
+    uint8 about its midpoint 128. int64 is no PCM format (it is what ``np.array([...])`` of ints makes): it
+    is scaled as the narrowest of 16-, 24- and 32-bit PCM that holds its values."""
+    kind = array.dtype.kind
+    if kind == "f":
+        return array.astype(np.float32, copy=False)
+    if kind == "u":
+        if array.dtype != np.uint8:
+            raise AudioError(f"{label}: {array.dtype} samples are no PCM format; give int16, int32 or float")
+        return (array.astype(np.float32) - 128.0) / 128.0
+    if array.dtype == np.int64:
+        peak = int(np.abs(array).max()) if array.size else 0
+        bits = next((b for b in (16, 24, 32) if peak <= 2 ** (b - 1)), None)
+        if bits is None:
+            raise AudioError(f"{label}: int64 samples up to {peak} are outside 32-bit PCM")
+        return (array / float(2 ** (bits - 1))).astype(np.float32)
+    return (array / float(-np.iinfo(array.dtype).min)).astype(np.float32)
 
 
 def _check(samples: np.ndarray, rate: int, label: str) -> np.ndarray:

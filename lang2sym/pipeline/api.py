@@ -14,10 +14,11 @@ from ..guidance import Guidance
 from ..rules.ruleset import RuleSet
 from ..trust import TrustConfig
 from ._spacy import LOCK, import_spacy
+from .text_input import PART_CHARS, Prepared, assemble, prepare
 
-#: Longest text accepted, in characters. Guidance is a few sentences; a longer text is almost surely a whole
-#: transcript pasted by mistake, and refusing it keeps batch jobs from stalling on it.
-MAX_CHARS = 20_000
+#: Longest text read in one piece, in characters: a longer one is read in parts of at most this many, cut at
+#: sentence ends (:mod:`lang2sym.pipeline.text_input`), with a note; none is refused for its length.
+MAX_CHARS = PART_CHARS
 #: A surrogate code point on its own: not text (it cannot be encoded), though a Python str may hold one.
 _SURROGATE = re.compile("[\ud800-\udfff]")
 
@@ -51,11 +52,12 @@ def _build_pipeline(spacy, config: TrustConfig, rules: RuleSet | str | Path | No
 
 
 def check_text(text: object) -> str:
-    """The text if it is acceptable input; otherwise a TypeError/ValueError saying what is wrong."""
+    """The text as an exact ``str`` (a str subclass such as ``numpy.str_`` is copied: spaCy's tokenizer takes
+    only ``str`` itself) if it is acceptable input; otherwise a TypeError/ValueError saying what is wrong."""
     if not isinstance(text, str):
         raise TypeError(f"guidance text must be a string, got {type(text).__name__}")
-    if len(text) > MAX_CHARS:
-        raise ValueError(f"guidance text has {len(text)} characters; the limit is {MAX_CHARS}")
+    if type(text) is not str:
+        text = str.__str__(text)
     if not text.isascii() and (lone := _SURROGATE.search(text)):
         raise ValueError(
             f"guidance text has a lone surrogate U+{ord(lone.group()):04X} at index {lone.start()}: "
@@ -84,18 +86,34 @@ class Symbolizer:
         self._symbolizer_name = components.PIPE_NAMES[-1]
 
     def __call__(self, text: str) -> Guidance:
-        return self._guidance(self.nlp(check_text(text), component_cfg=self.component_cfg()))
+        """Symbolize one text (normalised and, when long, read in parts: :mod:`.text_input`)."""
+        prepared = prepare(check_text(text))
+        settings = self.component_cfg()
+        if len(prepared.parts) == 1 and prepared.starts is None:  # most texts
+            return self._guidance(self.nlp(prepared.read, component_cfg=settings))
+        parts = [self._guidance(self.nlp(part, component_cfg=settings)) for _, part in prepared.parts]
+        return assemble(prepared, parts)
 
     def pipe(self, texts: Iterable[str], batch_size: int = 256, n_process: int = 1) -> Iterator[Guidance]:
         """Symbolize many texts, in order. ``n_process > 1`` spreads batches over worker processes, each
         with a pipeline of this config and these rules (a RuleSet is sent to them whole)."""
-        if n_process <= 1:
-            settings = self.component_cfg()
-            docs = self.nlp.pipe(map(check_text, texts), batch_size=batch_size, component_cfg=settings)
-            yield from map(self._guidance, docs)
+        if n_process > 1:
+            with self.workers(n_process) as pool:
+                yield from pool.pipe(texts, batch_size)
             return
-        with self.workers(n_process) as pool:
-            yield from pool.pipe(texts, batch_size)
+        iterator = iter(texts)
+        while chunk := [prepare(check_text(t)) for t in islice(iterator, batch_size)]:
+            yield from self._pipe_prepared(chunk, batch_size)
+
+    def _pipe_prepared(self, chunk: list[Prepared], batch_size: int) -> Iterator[Guidance]:
+        parts = (p for prepared in chunk for _, p in prepared.parts)
+        docs = self.nlp.pipe(parts, batch_size=batch_size, component_cfg=self.component_cfg())
+        results = map(self._guidance, docs)
+        for prepared in chunk:
+            if len(prepared.parts) == 1 and prepared.starts is None:
+                yield next(results)
+            else:
+                yield assemble(prepared, [next(results) for _ in prepared.parts])
 
     def component_cfg(self) -> dict:
         """The ``component_cfg`` of this class's calls: no span groups, since it returns Guidance, not the

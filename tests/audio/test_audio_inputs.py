@@ -275,7 +275,7 @@ def test_cli_csv_manifest_and_files_list(tmp_path, bad_files):
         (("a.wav", "b.wav", "--transcript", "x"), "exactly one FILE"),
         (("a.wav", "--transcript", "x", "--words", "w.json"), "at most one of"),
         (("a.wav", "--format", "yaml"), "'table' or 'json'"),
-        (("a.wav", "--min-pause", "-1"), "--min-pause must be a number >= 0"),
+        (("a.wav", "--min-pause", "-1"), "--min-pause must be a finite number >= 0"),
         (("--manifest", "nope.jsonl"), "no such file"),
         (("--manifest", "m.xml"), "cannot tell the format"),
         (("a.wav", "--transcript-file", "nope.txt"), "cannot read"),

@@ -42,7 +42,6 @@ BAD_JSONL = [
     '{"text": ["turn left"]}',
     '{"text": "go \\ud800 left"}',
     '{"text": "\\udfff"}',
-    json.dumps({"text": LONG}),
 ]
 
 
@@ -54,7 +53,7 @@ def bad(kind):
         return st.tuples(st.just("bad"), st.sampled_from(BAD_JSONL))
     if kind == "csv":
         return st.tuples(st.just("bad"), st.sampled_from(["missing", "long"]))
-    return st.tuples(st.just("bad"), st.just("long"))
+    return st.tuples(st.just("bad"), st.just("long"))  # not bad: the one odd line a .txt file can have
 
 
 def build(kind: str, items: list[tuple[str, str]]) -> tuple[bytes, list[tuple[int, str | None]]]:
@@ -86,7 +85,8 @@ def build(kind: str, items: list[tuple[str, str]]) -> tuple[bytes, list[tuple[in
         else:
             row = (value if what == "good" else LONG) + ("\r\n" if k % 2 else "\n")
         out.write(row)
-        expected.append((line, value if what == "good" else None))
+        # a text over MAX_CHARS is read in parts, not refused: the record of the text alone
+        expected.append((line, value if what == "good" else LONG if value == "long" else None))
         line += row.count("\n")
     return out.getvalue().encode("utf-8"), expected
 

@@ -86,7 +86,8 @@ def test_csv_fields_longer_than_the_csv_modules_default_limit(tmp_path):
     result = run("--input", str(src))
     assert result.exit_code == 1
     recs = records(result.stdout)
-    assert recs[0]["line"] == 2 and "the limit is 20000" in recs[0]["error"]
+    assert recs[0]["line"] == 2 and "error" not in recs[0]  # long: read in parts, not refused
+    assert "read in 10 parts" in recs[0]["notes"][0]
     assert recs[1]["symbols"] == ["L"]
     assert recs[2]["line"] == 4 and "CSV row cannot be read" in recs[2]["error"]
     assert recs[3]["symbols"] == ["D"]

@@ -92,14 +92,15 @@ def test_stdin_to_stdout():
     assert [r["symbols"] for r in records(result.stdout)] == [["L"], ["D"]]
 
 
-def test_too_long_text_gets_an_error_record(tmp_path):
+def test_a_text_over_the_limit_is_read_in_parts_with_a_note(tmp_path):
     src = tmp_path / "in.txt"
-    src.write_text("turn left\n" + "go left " * 5000 + "\n")
+    src.write_text("turn left\n" + "go left. " * 5000 + "\n")
     result = run("--input", str(src))
-    assert result.exit_code == 1
+    assert result.exit_code == 0
     recs = records(result.stdout)
     assert recs[0]["symbols"] == ["L"]
-    assert recs[1]["line"] == 2 and "limit" in recs[1]["error"]
+    assert recs[1]["line"] == 2 and recs[1]["symbols"] == ["L"] * 5000
+    assert "read in 3 parts" in recs[1]["notes"][0]
 
 
 @pytest.mark.parametrize(

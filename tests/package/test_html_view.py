@@ -307,9 +307,10 @@ def test_cli_html(tmp_path):
     result = runner.invoke(app, ["symbolize", "--input", str(tmp_path / "x.txt"), "--html", str(out)])
     assert result.exit_code == 2 and "--html shows one TEXT" in result.stderr
     result = runner.invoke(app, ["symbolize", "turn left", "--html", str(tmp_path)])
-    assert result.exit_code == 2 and "cannot write there: Is a directory" in result.stderr
+    assert result.exit_code == 2 and "is a directory; give a file name" in result.stderr
+    assert result.stdout == ""  # refused before the record is printed
     result = runner.invoke(app, ["symbolize", "turn left", "--html", str(tmp_path / "no" / "p.html")])
-    assert result.exit_code == 2 and "cannot write there" in result.stderr
+    assert result.exit_code == 2 and "does not exist" in result.stderr
 
 
 def heavy_modules_after(statement: str) -> list[str]:

@@ -4,7 +4,7 @@ import dataclasses
 
 import pytest
 
-from lang2sym import MAX_CHARS, Guidance, TrustConfig, symbolize
+from lang2sym import Guidance, TrustConfig, symbolize
 
 
 def test_symbolize_returns_immutable_guidance():
@@ -61,8 +61,8 @@ def test_pipe_over_processes_gives_the_same_results(symbolizer):
 def test_bad_input_is_refused_with_a_clear_error(symbolizer):
     with pytest.raises(TypeError, match="must be a string, got int"):
         symbolizer(3)
-    with pytest.raises(ValueError, match=f"limit is {MAX_CHARS}"):
-        symbolizer("go left " * MAX_CHARS)
+    with pytest.raises(ValueError, match="lone surrogate U[+]D800 at index 3"):
+        symbolizer("go \ud800")
 
 
 def test_importing_lang2sym_does_not_import_spacy():

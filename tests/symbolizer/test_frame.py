@@ -53,9 +53,9 @@ def test_bad_rows_get_an_error_and_the_rest_go_on(frame):
     errors = dict(zip(out.index, out["error"], strict=True))
     assert errors["r2"] == "text is missing" and errors["r5"] == "text is missing"
     assert errors["r4"] == "text must be a string, got int"
-    assert errors["r6"] == f"text has {MAX_CHARS + 1} characters; the limit is {MAX_CHARS}"
-    assert [k for k, e in errors.items() if e is None] == ["r0", "r1", "r3", "r7"]
-    bad = out.loc[["r2", "r4", "r5", "r6"]]
+    assert errors["r6"] is None  # a text over MAX_CHARS is read in parts, not refused
+    assert [k for k, e in errors.items() if e is None] == ["r0", "r1", "r3", "r6", "r7"]
+    bad = out.loc[["r2", "r4", "r5"]]
     assert all(s == [] for s in bad["symbols"]) and all(c == [] for c in bad["cues"])
     assert bad["tau_h"].isna().all() and (bad["n_symbols"] == 0).all()
     assert out.loc["r3", "symbols"] == ["L", "U"]
