@@ -100,4 +100,5 @@ def missing_extra(exc: ModuleNotFoundError, command: str | None = None) -> NoRet
     if extra is None:
         raise exc
     how = INSTALL.get(extra, f"pip install 'lang2sym[{extra}]'")
-    fail(f"this needs the '{extra}' extra ({exc.name} is not installed): {how}", command=command)
+    top = (exc.name or "").partition(".")[0]
+    fail(f"this needs the '{extra}' extra ({top} is not installed): {how}", command=command)

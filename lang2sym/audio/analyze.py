@@ -34,6 +34,11 @@ MARGIN_GIVEN_S = 0.3
 #: the transcript is probably another recording's. On the synthetic dev set right transcripts left at most
 #: 0.22 out, another utterance's transcript at least 0.35 (benchmarks/audio.py measures how often it fires).
 MISMATCH_SHARE = 0.3
+#: Most characters of transcript that a recording can hold: this many a second, plus a few words. Fast
+#: speech is about 15 characters a second (spaces included); more than 40 is another text. Checked before
+#: alignment, whose cost grows with the transcript: a 1.2 MB transcript for 3 s took 181 s and 6.9 GB.
+MAX_CHARS_PER_S = 40
+_CHARS_SLACK = 200
 
 
 def analyze_audio(
@@ -82,6 +87,7 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
     if request.transcript is not None and request.words is not None:
         raise AudioError(f"{label}: give a transcript or word timings, not both")
     audio = load_audio(request.source, label)
+    _check_transcript_length(request.transcript, audio.duration_s, label)
     notes: list[str] = []
     base, spans, heard, source = _timings(audio, request, label, notes)
     level = energy(audio.samples)
@@ -102,6 +108,18 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
         raise AudioError(f"{label}: {exc}") from None
     info = AudioInfo(audio.duration_s, audio.sample_rate, source, notes=tuple(notes), name=label)
     return to_guidance(guidance, heard, item_spans, silences, mark_spans, info)
+
+
+def _check_transcript_length(transcript: Any, seconds: float, label: str) -> None:
+    """An AudioError when ``transcript`` is far longer than anyone can say in ``seconds``."""
+    if not isinstance(transcript, str):
+        return  # None, or a wrong type _timings names
+    limit = int(MAX_CHARS_PER_S * seconds) + _CHARS_SLACK
+    if len(transcript) > limit:
+        raise AudioError(
+            f"{label}: the transcript has {len(transcript):,} characters for {seconds:.1f} s of audio, more "
+            f"than can be said in that time (at most {limit:,}); is it this recording's transcript?"
+        )
 
 
 def _timings(

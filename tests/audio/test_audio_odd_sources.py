@@ -15,7 +15,7 @@ import pytest
 pytest.importorskip("soundfile")
 pytest.importorskip("pocketsphinx")
 
-from lang2sym.audio import AudioError  # noqa: E402
+from lang2sym.audio import AudioError, analyze_audio  # noqa: E402
 from lang2sym.audio.reading import load_audio  # noqa: E402
 
 WAV = Path(__file__).parents[2] / "datasets" / "examples" / "guidance.wav"
@@ -86,3 +86,23 @@ def test_non_finite_options_are_one_line_errors(command, option, value):
     )
     assert proc.returncode == 2 and proc.stdout == ""
     assert len(proc.stderr.splitlines()) == 1 and f"{option} must be a" in proc.stderr, proc.stderr
+
+
+def test_a_transcript_far_longer_than_the_audio_is_refused_at_once_without_echoing_it():
+    """A 1.2 MB transcript for 4.6 s of audio took 181 s and 6.9 GB, then echoed itself in a 120 kB error."""
+    from lang2sym.audio.analyze import MAX_CHARS_PER_S
+
+    transcript = "go straight then take the second left " * 32_000  # 1.2 MB
+    with pytest.raises(AudioError) as info:
+        analyze_audio(str(WAV), transcript=transcript)
+    message = str(info.value)
+    assert "the transcript has 1,216,000 characters for 4.6 s of audio" in message and len(message) < 250
+    assert MAX_CHARS_PER_S * 4.6 > 3 * len("Go straight down the hall, then take the second left.")
+    said = "Go straight down the hall, then take the second left."
+    assert analyze_audio(str(WAV), transcript=said).audio.source == "alignment"
+    proc = subprocess.run(
+        [sys.executable, "-m", "lang2sym.cli.app", "analyze", str(WAV), "-t", transcript[:100_000]],
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 2 and len(proc.stderr.splitlines()) == 1 and len(proc.stderr) < 300
