@@ -191,6 +191,38 @@ def _numbers(values: list[float]) -> str:
     return "[" + " ".join(f"{v:g}" for v in values) + "]"
 
 
+# -- list --------------------------------------------------------------------------------------------------
+@dataset_app.command(name="list")
+def list_entries(
+    split: Annotated[str, typer.Option(help="train, dev, test or all.")] = "all",
+    origin: Annotated[str | None, typer.Option(help="Only written or only template entries.")] = None,
+    path: DataOption = None,
+) -> None:
+    """List the entries: id, split, origin, floor plan and the start of the text (ids for `dataset show`)."""
+    from lang2sym import datasets as ds
+
+    if split != "all" and split not in ds.SPLITS:
+        fail(f"--split {split!r} is not one of {', '.join(ds.SPLITS)}, all")
+    if origin is not None and origin not in ds.ORIGINS:
+        fail(f"--origin {origin!r} is not one of {', '.join(ds.ORIGINS)}")
+    try:
+        df = ds.load(None if split == "all" else split, path)
+    except ds.DatasetError as exc:
+        fail(str(exc))
+    if origin is not None:
+        df = df[df["origin"] == origin]
+    lines = [
+        "\t".join((str(row.id), str(row.split), str(row.origin), str(row.floorplan), _shortened(row.text)))
+        for row in df.itertuples()
+    ]
+    typer.echo("\n".join(lines) if lines else "(no entries)")
+
+
+def _shortened(text: str, width: int = 60) -> str:
+    flat = " ".join(str(text).split())
+    return flat if len(flat) <= width else flat[: width - 3] + "..."
+
+
 # -- show --------------------------------------------------------------------------------------------------
 @dataset_app.command()
 def show(
@@ -216,7 +248,7 @@ def show(
         if entry_id is not None:
             entry = next((e for e in ds.iter_entries(path) if e.get("id") == entry_id), None)
             if entry is None:
-                fail(f"no entry with id {entry_id!r} in the dataset")
+                fail(f"no entry with id {entry_id!r} in the dataset (lang2sym dataset list shows the ids)")
             floorplan = str(entry.get("floorplan"))
         plan = ds.load_floorplan(floorplan, path)
     except ValueError as exc:  # DatasetError, unknown floor plan, broken plan file
