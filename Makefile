@@ -55,6 +55,7 @@ demo: $(DEMO_STAMP)
 	$(VENV)/bin/lang2sym symbolize "go straight and, uh, I think it's the second left" --format table
 	$(VENV)/bin/lang2sym symbolize --input datasets/examples/guidance.txt --output demo.jsonl
 	$(VENV)/bin/lang2sym analyze datasets/examples/guidance.wav --transcript "Go straight down the hall, then take the second left." --format table
+	@echo "(development data: the rules were written while reading these entries; held-out scores: docs/dataset.md)"
 	$(VENV)/bin/lang2sym dataset eval --split test --origin written
 
 lint: $(STAMP)
