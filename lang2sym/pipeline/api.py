@@ -66,6 +66,15 @@ def check_text(text: object) -> str:
     return text
 
 
+def _plain(text: str) -> bool:
+    """Whether ``text`` is read as it is, in one piece (:func:`.text_input.prepare` would change nothing)."""
+    return len(text) <= PART_CHARS and text.isascii()
+
+
+def _texts(prepared: Prepared) -> list[str]:
+    return [part for _, part in prepared.parts]
+
+
 class Symbolizer:
     """Turns guidance text into :class:`~lang2sym.guidance.Guidance`.
 
@@ -87,10 +96,11 @@ class Symbolizer:
 
     def __call__(self, text: str) -> Guidance:
         """Symbolize one text (normalised and, when long, read in parts: :mod:`.text_input`)."""
-        prepared = prepare(check_text(text))
+        text = check_text(text)
         settings = self.component_cfg()
-        if len(prepared.parts) == 1 and prepared.starts is None:  # most texts
-            return self._guidance(self.nlp(prepared.read, component_cfg=settings))
+        if _plain(text):  # most texts
+            return self._guidance(self.nlp(text, component_cfg=settings))
+        prepared = prepare(text)
         parts = [self._guidance(self.nlp(part, component_cfg=settings)) for _, part in prepared.parts]
         return assemble(prepared, parts)
 
@@ -102,18 +112,19 @@ class Symbolizer:
                 yield from pool.pipe(texts, batch_size)
             return
         iterator = iter(texts)
-        while chunk := [prepare(check_text(t)) for t in islice(iterator, batch_size)]:
-            yield from self._pipe_prepared(chunk, batch_size)
+        while chunk := [check_text(t) for t in islice(iterator, batch_size)]:
+            yield from self._pipe_chunk([t if _plain(t) else prepare(t) for t in chunk], batch_size)
 
-    def _pipe_prepared(self, chunk: list[Prepared], batch_size: int) -> Iterator[Guidance]:
-        parts = (p for prepared in chunk for _, p in prepared.parts)
+    def _pipe_chunk(self, chunk: list[str | Prepared], batch_size: int) -> Iterator[Guidance]:
+        """The Guidance of each text (a plain str) or prepared text, its parts piped with the others."""
+        parts = (p for item in chunk for p in ([item] if isinstance(item, str) else _texts(item)))
         docs = self.nlp.pipe(parts, batch_size=batch_size, component_cfg=self.component_cfg())
         results = map(self._guidance, docs)
-        for prepared in chunk:
-            if len(prepared.parts) == 1 and prepared.starts is None:
+        for item in chunk:
+            if isinstance(item, str):
                 yield next(results)
             else:
-                yield assemble(prepared, [next(results) for _ in prepared.parts])
+                yield assemble(item, [next(results) for _ in item.parts])
 
     def component_cfg(self) -> dict:
         """The ``component_cfg`` of this class's calls: no span groups, since it returns Guidance, not the
