@@ -15,7 +15,7 @@ from pathlib import Path
 #: (row, column, title, modules) of each box; a module is a dotted path below ``lang2sym``.
 BOXES: dict[str, tuple[float, float, str, tuple[str, ...]]] = {
     # the text path: the spaCy pipeline
-    "text": (0, 0, "text", ()),
+    "text": (0, 0, "text", ("pipeline.text_input",)),
     "doc": (
         0,
         1,
@@ -74,7 +74,7 @@ ARROWS = (
 LAYERS = (
     ("command line", ("cli",)),
     ("around the pipeline", ("frame", "audio", "sim", "realizer", "datasets", "evaluation")),
-    ("the pipeline (spaCy)", ("pipeline.api", "pipeline.components")),
+    ("the pipeline (spaCy)", ("pipeline.api", "pipeline.text_input", "pipeline.components")),
     ("the stages", ("disfluency", "symbolizer")),
     (
         "the Doc",
