@@ -109,6 +109,18 @@ LEXICON_CATEGORIES: Final = {
     "landmark_end": "one-word: words that end a landmark's noun phrase (on, of, which, till...)",
     "negation_or": "one-word: 'or', 'nor': a negation drops the actions these join ('don't take the first "
     "left or the second')",
+    "homophone_right": "one-word: a recogniser's 'right' (write, rite): the direction only in a turn slot",
+    "straight_away_tail": "one-word: 'straight' + these means at once ('turn left straight away'): no U",
+    "count_hedge": "one-word: a hedge or filler a count reads through ('past like two corners')",
+    "skip_prep": "one-word: count prepositions of skipping ('skip two turns'): an ordinal after them decides",
+    "entry_prep": "one-word: into, through: motion into a side location is a turn toward it",
+    "entry_verb": "one-word: take, enter: 'take the door on the left' is a turn toward it",
+    "entry_stop": "one-word: words between an entry and a side location that make it describe something else",
+    "next_ordinal": "one-word: 'next': after a negated turn 'the next one' counts from it",
+    "negation_complement": "one-word: after 'not' these show it negates no direction ('not too far')",
+    "trailing_hedge_lead": "one-word: what may stand between a sentence's last phrase and a trailing hedge "
+    "clause ('but', a comma)",
+    "turn_around_joiner": "one-word: what may join turn-around phrases that are one D (a comma, 'and')",
     "clause_word": "one-word: words that start a clause: a repair's rough copy holds none, and a repair's "
     "phrase is sought within them",
     "connective": "one-word: after a hedge (and a comma) these make it post-positioned "

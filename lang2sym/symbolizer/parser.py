@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 from ..pipeline.features import TokenFeatures
 from ..rules.lexicon import Lexicon
-from . import passes
+from . import joins, passes
 from .classes import GrammarWords
 from .scan import RuleDispatch, SentenceScanner
 from .segments import NOT_ACTIONS, ParseResult, Phrase
@@ -43,11 +43,18 @@ class DirectionParser:
             segments = scanner.scan(landmarks)
             kinds = scanner.kinds
             if "negation" in kinds:
-                negation_or = self.words.negation_or
-                segments = passes.negate(segments, hint_list, scanner.idx, scanner.words, negation_or)
+                segments = passes.negate(
+                    segments, hint_list, scanner.idx, scanner.words, self.words.negation_or, self.words.negation_complement
+                )
             if "bare_ordinal" in kinds:
                 segments = passes.inherit_bare_ordinals(segments, hint_list)
             segments = passes.merge(segments)
+            if "turn_around" in kinds:
+                segments = joins.join_turn_arounds(segments, self.words.turn_around_joiner)
+            if "end" in kinds or "location" in kinds:
+                segments = joins.straight_to_end(segments)
+            if "count" in kinds:
+                segments = joins.skip_then_ordinal(segments)
             if "repeat" in kinds:
                 segments = passes.repeat(segments)
             if "before" in kinds or "after" in kinds:

@@ -16,7 +16,7 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right, insort
 from collections.abc import Sequence
 
-from .segments import STRAIGHT_KINDS, Segment
+from .segments import STRAIGHT_KINDS, Segment, ordinal_symbols
 
 
 def clauses(segments: list[Segment]) -> list[list[int]]:
@@ -31,11 +31,17 @@ def clauses(segments: list[Segment]) -> list[list[int]]:
 
 
 def negate(
-    segments: list[Segment], hints: list, idx: Sequence[int], words: Sequence[str], ors: frozenset[str]
+    segments: list[Segment],
+    hints: list,
+    idx: Sequence[int],
+    words: Sequence[str],
+    ors: frozenset[str],
+    complements: frozenset[str] = frozenset(),
 ) -> list[Segment]:
-    """A negation drops the next action of its clause, and the ones joined to it by "or"/"nor" (``ors``).
-    The turns it drops go into ``hints`` (sorted (token, direction) pairs); ``idx``/``words``: the sentence's
-    tokens."""
+    """A negation drops the next action of its clause, and the ones joined to it by "or"/"nor" (``ors``),
+    unless a word of ``complements`` follows it ("not too far": it negates no direction). The turns it drops
+    go into ``hints`` (sorted (token, direction) pairs); a dropped turn keeps, as its value, the gateway it
+    stood for ("this right" = 1), from which "the next one" counts. ``idx``/``words``: the sentence's tokens."""
     out = list(segments)
     joins: list[int] | None = None  # token indices of "or"/"nor" in this sentence, built when needed
     for clause in clauses(segments):
@@ -45,6 +51,9 @@ def negate(
         for pos, n in enumerate(clause):
             if out[n].kind != "negation":
                 continue
+            after = bisect_right(idx, out[n].last)
+            if after < len(words) and words[after] in complements:
+                continue  # "it's not too far go straight": nothing negated
             negated: Segment | None = None
             q = max(pos + 1, resume)
             while q < len(clause):
@@ -60,21 +69,31 @@ def negate(
                 turns = [s for s in out[m].symbols if s in ("L", "R")]
                 if turns:
                     insort(hints, (out[m].last, turns[-1]))
-                negated = out[m] = out[m].replaced(kind="negated", symbols=[])
+                gateway = 0 if "U*" in out[m].symbols else out[m].symbols.count("U") + 1
+                negated = out[m] = out[m].replaced(kind="negated", symbols=[], value=gateway)
                 q += 1
             resume = q
     return out
 
 
 def inherit_bare_ordinals(segments: list[Segment], hints: list) -> list[Segment]:
-    """ "the second one" takes the direction of the last negated or repaired-away turn before it."""
+    """ "the second one" takes the direction of the last negated or repaired-away turn before it; "the next
+    one" (value 0) right after a negated turn of its sentence counts from it ("not this right but the next
+    one" = U R)."""
     out = []
+    negated_at = 0  # the gateway of the last negated turn of the sentence, 0 if none
     for s in segments:
+        if s.kind == "negated" and s.value > 0:
+            negated_at = s.value
         if s.kind == "bare_ordinal":
             before = bisect_left(hints, (s.first,))  # hints are sorted: those before token s.first
             if before:
                 direction = hints[before - 1][1]
-                s = s.replaced(kind="ordinal_turn", symbols=["U"] * (s.value - 1) + [direction])
+                if s.value == 0:
+                    symbols = ["U"] * negated_at + [direction]
+                else:
+                    symbols = ordinal_symbols(s.value, direction)
+                s = s.replaced(kind="ordinal_turn", symbols=symbols)
         out.append(s)
     return out
 
@@ -202,9 +221,11 @@ def reorder(segments: list[Segment]) -> list[Segment]:
             elif (
                 k == _first_content(segments, clause)
                 and c > 0
+                and _is_comma(segments[clause[0] - 1])
                 and any(segments[n].symbols for n in order[c - 1])
                 and sum(1 for n in clause if segments[n].symbols) == 1
-            ):  # "turn right, after you go straight"; not "then after you walk ahead bear left"
+            ):  # "turn right, after you go straight"; not "then after you walk ahead bear left", nor "walk
+                # ahead and after you turn left" (no main clause after it: "after" means afterwards)
                 order[c - 1], order[c] = order[c], order[c - 1]
                 break
     return [segments[n] for clause in order for n in clause]

@@ -110,6 +110,8 @@ class SentenceScanner:
             if kind in ("distance", "tail"):
                 if segments and segments[-1].symbols:  # "go straight about fifty metres": part of that phrase
                     segments[-1].tail = seg.last
+                    if seg.rule == "sym.again":
+                        segments[-1].again = True
             elif kind != "skip":
                 segments.append(seg)
                 self.kinds.add(kind)

@@ -37,7 +37,7 @@ from .classes import (
     VERB_SUBJECT,
 )
 from .scan_places import Found, side_tail
-from .segments import Segment
+from .segments import Segment, ordinal_symbols
 
 if TYPE_CHECKING:
     from .scan import SentenceScanner
@@ -93,7 +93,7 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
             end = side_tail(scanner, end)
         while end < len(w) and w[end] in g.ordinal_turn_tail:
             end += 1
-        return scanner.seg("ordinal_turn", p, end, ["U"] * (n - 1) + [direction], "sym.ordinal"), end
+        return scanner.seg("ordinal_turn", p, end, ordinal_symbols(n, direction), "sym.ordinal", value=n), end
     # "the second turn on the left", "the third corridor to the right", "the second on the left"
     s = r
     while s < len(w) and s < r + 2 and m[s] & TURN_NOUN:
@@ -105,8 +105,8 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         if t < len(w) and m[t] & DIRECTION:
             direction = scanner.direction(t)
             end = side_tail(scanner, t + 1)
-            symbols = ["U"] * (n - 1) + [direction]
-            return scanner.seg("ordinal_turn", p, end, symbols, "sym.ordinal_turn_on"), end
+            symbols = ordinal_symbols(n, direction)
+            return scanner.seg("ordinal_turn", p, end, symbols, "sym.ordinal_turn_on", value=n), end
         return None
     if s < len(w) and m[s] & SIDE_NOUN and w[s] not in g.one:
         return None
@@ -114,8 +114,10 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         return None
     if m[q] & BOUNDARY and not (q > p or s > r):
         return None  # "next, turn left" is a connective, not an ordinal
-    # "the second one": the direction comes from a negated or repaired phrase, if any
-    return scanner.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=n), max(s, r)
+    # "the second one": the direction comes from a negated or repaired phrase, if any; "the next one" after a
+    # negated turn counts from it (value 0)
+    value = 0 if w[q] in g.next_ordinal else n
+    return scanner.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=value), max(s, r)
 
 
 def turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
@@ -147,8 +149,12 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     has_next, has_prev = q + 1 < len(w), q > 0
     nxt = w[q + 1] if has_next else ""
     prev = w[q - 1] if has_prev else ""
+    if w[q] in g.homophone_right:
+        return in_turn_slot and nxt not in g.right_adverb_after_turn  # "turn write", "take a write"
     if w[q] in g.leave_form:
-        return not (has_prev and m[q - 1] & VERB_SUBJECT and not in_turn_slot)
+        # "you left the lift", "once you've left the lift": the verb leave
+        subject = has_prev and (m[q - 1] & VERB_SUBJECT or ends_subject(scanner, q))
+        return not (subject and not in_turn_slot)
     if nxt in g.turn_word:
         return True  # "then is right turn", "it's a left turn"
     if has_next and m[q + 1] & RIGHT_ADJECTIVE_NEXT:
@@ -167,6 +173,12 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     return not (has_next and m[q + 1] & RIGHT_ADVERB_NEXT)
 
 
+def ends_subject(scanner: SentenceScanner, q: int) -> bool:
+    """Whether a verb-subject phrase of two words ends right before word ``q`` ("you've")."""
+    found = scanner.at(q - 2, VERB_SUBJECT, "verb_subject") if q >= 2 else None
+    return found is not None and found.end == q
+
+
 def opens_talk(scanner: SentenceScanner, r: int) -> bool:
     """Whether word ``r`` starts an utterance rather than a list of directions ("so", "you", "okay")."""
     return r < len(scanner.words) and bool(scanner.masks[r] & (DISCOURSE_MARKER | CLAUSE_SUBJECT))
@@ -177,7 +189,10 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     w, m, g = scanner.words, scanner.masks, scanner.grammar
     found = scanner.at(p, STRAIGHT, "straight")
     if found is not None:
-        return scanner.seg("straight", p, found.end, ["U"], "sym.straight"), found.end
+        end = found.end
+        if end == p + 1 and end < len(w) and w[end] in g.straight_away_tail and not (p > 0 and m[p - 1] & MOTION_VERB):
+            return scanner.seg("distance", p, end + 1, [], "sym.at_once"), end + 1  # "turn left straight away"
+        return scanner.seg("straight", p, end, ["U"], "sym.straight"), end
     if m[p] & ALONG_PREP and p > 0 and m[p - 1] & MOTION_VERB and p + 1 < len(w) and w[p + 1] in g.along_goal:
         # "go down to the main gallery", "walk up to the desk": along the way to a landmark
         return scanner.seg("straight", p, p + 1, ["U"], "sym.along"), p + 1

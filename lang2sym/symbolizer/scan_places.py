@@ -18,13 +18,15 @@ from .classes import (
     DISTANCE_VAGUE,
     END,
     MISHEARD_DETERMINER,
+    MOTION_VERB,
     NUMBER,
     ORDINAL,
     PATH_NOUN,
     PLACE_PREP,
     SIDE_TAIL,
+    TURN_VERB,
 )
-from .segments import Segment
+from .segments import LAST, Segment
 
 if TYPE_CHECKING:
     from .scan import SentenceScanner
@@ -76,6 +78,8 @@ def place(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     if r >= len(w) or not m[r] & COUNT_NOUN:
         return None
     passed = prep is not None and prep.rule.value == "past"  # "after/past the 2nd intersection" = U U
+    if n == LAST:  # "at the last junction": to the end
+        return (None if passed else scanner.seg("location", p, r + 1, ["U*"], "sym.at_last", value=1)), r + 1
     count = n if passed else n - 1
     rule = "sym.after_nth" if passed else "sym.at_nth"
     return scanner.seg("location", p, r + 1, ["U"] * count, rule, value=count), r + 1
@@ -91,6 +95,9 @@ def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     det = q < len(w) and w[q] in g.count_determiner
     if det:
         q += 1
+    if prep is not None:
+        while q < len(w) and w[q] in g.count_hedge and q - prep.end < 2:
+            q += 1  # "past like two corners", "for about three blocks"
     number = scanner.value_at(q, NUMBER, "number")
     if number is not None and not (det and w[q] in g.indefinite_article):
         n, size = int(number[0]), number[1]
@@ -98,12 +105,13 @@ def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         if r < len(w) and w[r] in g.count_more:
             r += 1
         if r < len(w) and m[r] & COUNT_NOUN:
-            return scanner.seg("count", p, r + 1, ["U"] * n, "sym.count", value=n), r + 1
+            rule = "sym.count_skip" if w[p] in g.skip_prep else "sym.count"
+            return scanner.seg("count", p, r + 1, ["U"] * n, rule, value=n), r + 1
         return None
     if prep is None:
         return None
     ordinal = scanner.value_at(q, ORDINAL, "ordinal") if det else None
-    if ordinal is not None and q + ordinal[1] < len(w) and m[q + ordinal[1]] & COUNT_NOUN:
+    if ordinal is not None and ordinal[0] > 0 and q + ordinal[1] < len(w) and m[q + ordinal[1]] & COUNT_NOUN:
         n = int(ordinal[0])
         r = q + ordinal[1] + 1
         return scanner.seg("count", p, r, ["U"] * n, "sym.count_ordinal", value=n), r
@@ -150,12 +158,37 @@ def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         end = side_tail(scanner, q + 1)
         if w[p] in g.to_place and after_verb and end == q + 1:
             return scanner.seg("turn", p, q + 1, [scanner.direction(q)], "sym.turn_to"), q + 1
+        entry = entry_start(scanner, p)
+        if entry >= 0:  # "go through the doorway on your right", "take the door on the left"
+            return scanner.seg("turn", entry, end, [scanner.direction(q)], "sym.side_entry"), end
         return scanner.seg("skip", p, end, [], "sym.side"), end
     if m[p] & DIRECTION:
         end = side_tail(scanner, p + 1)
         if end > p + 1:
             return scanner.seg("skip", p, end, [], "sym.side"), end
     return None
+
+
+def entry_start(scanner: SentenceScanner, p: int) -> int:
+    """Where the motion into the side location at word ``p`` starts, or -1: a motion verb and "into"/
+    "through", or "take"/"enter", then the place's words ("the doorway", "the big room"), within six words
+    and with no boundary, direction, verb or describing word between ("go into the corridor with the lifts
+    on your left" says where the lifts are)."""
+    w, m, g = scanner.words, scanner.masks, scanner.grammar
+    q = p - 1
+    while q >= 0 and p - q <= 6:
+        word = w[q]
+        if word in g.entry_verb and q + 1 < p:
+            return q
+        if word in g.entry_prep and q + 1 < p:
+            v = q - 1
+            while v >= 0 and w[v] in g.entry_prep:
+                v -= 1  # "go in through the door"
+            return v if v >= 0 and m[v] & (MOTION_VERB | TURN_VERB) and w[v] not in g.entry_prep else -1
+        if scanner.is_boundary(q) or m[q] & (DIRECTION | MOTION_VERB | TURN_VERB) or word in g.entry_stop:
+            return -1
+        q -= 1
+    return -1
 
 
 def side_tail(scanner: SentenceScanner, q: int) -> int:

@@ -9,6 +9,15 @@ from typing import Final
 STRAIGHT_KINDS: Final = ("straight", "end", "count")
 #: Segment kinds that carry no action of their own, whatever symbols they hold.
 NOT_ACTIONS: Final = ("boundary", "negation", "repeat", "before", "after")
+#: The ordinal value of "the last": straight to the end, then the turn ("the last left" = U* L).
+LAST: Final = -1
+
+
+def ordinal_symbols(n: int, direction: str) -> list[str]:
+    """The symbols of the ``n``-th turn ``direction``: (n-1) x U then it; "the last" (:data:`LAST`): U* then it."""
+    if n == LAST:
+        return ["U*", direction]
+    return ["U"] * (n - 1) + [direction]
 
 
 @dataclass(slots=True)
@@ -25,6 +34,7 @@ class Segment:
     value: int = 0
     tail: int = -1  # last token of the phrase with a distance after it ("go straight about 50 m")
     times: int = 1  # how often the phrase's own symbols are repeated ("twice"): symbols = own * times
+    again: bool = False  # followed by "again"/"another": a new action, never joined to the one before
 
     def __init__(
         self,
@@ -36,6 +46,7 @@ class Segment:
         value: int = 0,
         tail: int = -1,
         times: int = 1,
+        again: bool = False,
     ) -> None:
         # written out for the compiled engine: see lang2sym/frozen.py
         self.kind = kind
@@ -46,6 +57,7 @@ class Segment:
         self.value = value
         self.tail = tail
         self.times = times
+        self.again = again
 
     def replaced(
         self,
@@ -55,6 +67,7 @@ class Segment:
         last: int | None = None,
         symbols: list[str] | None = None,
         rule: str | None = None,
+        value: int | None = None,
     ) -> Segment:
         """A copy with the fields given changed, as ``dataclasses.replace`` makes (which, compiled, runs
         as interpreted Python)."""
@@ -64,9 +77,10 @@ class Segment:
             self.last if last is None else last,
             self.symbols if symbols is None else symbols,
             self.rule if rule is None else rule,
-            self.value,
+            self.value if value is None else value,
             self.tail,
             self.times,
+            self.again,
         )
 
 
