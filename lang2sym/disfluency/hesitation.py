@@ -65,9 +65,23 @@ class HesitationDetector:
             if found is None:
                 continue
             nxt = words[i + 1] if i + 1 < len(words) else ""
-            if nxt in found.rule.not_before or _hyphenated(f, i):
+            if nxt in found.rule.not_before or _hyphenated(f, i) or not _filler_case(f, i):
                 continue
             hesitations.append(RawCue("filler", i, i + 1, found.rule.id))
+
+
+def _filler_case(f: TokenFeatures, i: int) -> bool:
+    """Whether token ``i`` is written as a filler is: in lower case, or capitalised at a sentence start.
+    "ER" in capitals ("to the ER") is a place, and so is a capitalised "Er" inside a sentence."""
+    text = f.texts[i]
+    if text.islower():
+        return True
+    return text[:1].isupper() and (len(text) == 1 or text[1:].islower()) and _opens_sentence(f, i)
+
+
+def _opens_sentence(f: TokenFeatures, i: int) -> bool:
+    """Whether only punctuation (an opening quote) stands between token ``i`` and its sentence start."""
+    return all(f.masks[j] & (PUNCT | SPACE) for j in range(f.sent_start[i], i))
 
 
 def _hyphenated(f: TokenFeatures, i: int) -> bool:

@@ -97,8 +97,29 @@ def _repeat_at(
         while (nxt := _next_copy(ctx, words, word_ids, starts[-1], size)) is not None:
             starts.append(nxt)
         if len(starts) > 1:
+            period = _period(words, n, size)
+            if period < size:  # "turn left turn left turn left turn left": the copies are of "turn left"
+                return _repeat_of(ctx, words, word_ids, n, period)
             return size, starts
     return None
+
+
+def _period(words: list[str], n: int, size: int) -> int:
+    """The shortest ``d`` dividing ``size`` of which ``words[n:n+size]`` is ``size // d`` copies in a row."""
+    for d in range(1, size):
+        if size % d == 0 and all(words[n + k] == words[n + k % d] for k in range(size)):
+            return d
+    return size
+
+
+def _repeat_of(
+    ctx: RepairContext, words: list[str], word_ids: list[int], n: int, size: int
+) -> tuple[int, list[int]] | None:
+    """``(size, start of every copy)`` of the stretch ``words[n:n+size]`` said again in a row."""
+    starts = [n]
+    while (nxt := _next_copy(ctx, words, word_ids, starts[-1], size)) is not None:
+        starts.append(nxt)
+    return (size, starts) if len(starts) > 1 else None
 
 
 def _next_copy(ctx: RepairContext, words: list[str], word_ids: list[int], n: int, size: int) -> int | None:
@@ -141,7 +162,16 @@ def _copy_follows(
     pause_punct = ctx.lists.pause_punct
     if any(p not in pause_punct for p in puncts) or ctx.sent_start[word_ids[second]] > word_ids[n]:
         return False
-    return not (puncts and any(ctx.word_class(w) == "direction" for w in words[n : n + size]))
+    classes = [ctx.word_class(w) for w in words[n : n + size]]
+    if "direction" in classes and any(w in ctx.lists.clause_word for w in words[n : n + size]):
+        return False  # "turn left then turn left then": each "then" makes a new action
+    if not (puncts and "direction" in classes):
+        return True
+    # A comma between two bare direction words makes two actions ("left, left again"); a whole action
+    # phrase said twice is one action with A_rep ("turn right, turn right"), unless "again" follows it.
+    after = second + size
+    again = after < len(words) and ctx.lexicon.is_word(words[after], "again")
+    return "motion" in classes and not again
 
 
 def _not_repetition(ctx: RepairContext, words: list[str], n: int, second: int, size: int) -> bool:

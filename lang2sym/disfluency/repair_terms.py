@@ -33,6 +33,7 @@ _SUBSTITUTABLE: Final = frozenset({"name", "number"})
 _ROUTE_CLASSES: Final = frozenset({"direction", "ordinal"})
 # Words whose presence before "actually" shows an action phrase was said.
 _ACTION_CATEGORIES: Final = ("direction", "straight", "turn_around", "end", "ordinal")
+_MOTION_CATEGORIES: Final = (*_ACTION_CATEGORIES, "motion_verb")
 
 
 def editing_term_repairs(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
@@ -153,11 +154,32 @@ class _TermSearch:
             after = word_ids[found.end] if found.end < len(word_ids) else len(ctx.words)
             filler = any(i in ctx.fillers for i in range(word_ids[found.end - 1] + 1, after))
             after_marker = self.lexicon.is_word(nxt, "discourse_marker") and self.restarts(found.end + 1)
-            return filler or after_marker or self.restarts(found.end)
+            return filler or after_marker or self.restarts(found.end) or self.hedged_alternative(found.end)
         if rule.requires == "phrase_before":
+            # "actually" repairs only an action phrase before it, and only with one after it that replaces it
+            # ("turn left, actually it is easy" repairs nothing)
             first = ctx.window_floor(word_ids, k, scope=rule.scope or TERM_SCOPE)
-            return any(self.lexicon.match(words, j, _ACTION_CATEGORIES) for j in range(first, k))
+            before = any(self.lexicon.match(words, j, _ACTION_CATEGORIES) for j in range(first, k))
+            return before and found.end < len(words) and self.gives_direction(found.end, motion=True)
         return True
+
+    def hedged_alternative(self, i: int) -> bool:
+        """Whether an alternative route word and then a hedge follow "or" in its sentence: "turn left, or
+        right, I'm not sure" gives the second in place of the first (spec 2026-12-22)."""
+        words, word_ids, ctx = self.words, self.word_ids, self.ctx
+        route = False
+        for j in range(i, min(i + 4, len(words))):
+            if ctx.new_sentence(word_ids, j) and j > i:
+                return False
+            hedge = self.lexicon.match(words, j, "uncertainty")
+            if hedge is not None:  # a hedge that ends the clause: not "I think left", "probably either works"
+                e = hedge.end
+                ends = e >= len(words) or ctx.new_sentence(word_ids, e) or words[e] in ctx.lists.clause_word
+                return route and (ends or self.lexicon.is_word(words[e], "scope_end"))
+            if words[j] in ctx.lists.clause_word:
+                return False
+            route = route or ctx.word_class(words[j], word_ids[j]) in _ROUTE_CLASSES
+        return False
 
     def preposition_after_mean(self, end: int) -> bool:
         """Whether the term ends in the verb "mean" and a "to" opening a place or a direction follows: "mean"
@@ -230,13 +252,15 @@ class _TermSearch:
         nxt = words[onset + 1] if onset + 1 < len(words) else ""
         return word_class(words[onset]) == "prep" and word_class(nxt) == "wh"
 
-    def gives_direction(self, onset: int) -> bool:
-        """Whether the sentence from word ``onset`` on has a word of an action phrase (a turn...)."""
+    def gives_direction(self, onset: int, motion: bool = False) -> bool:
+        """Whether the sentence from word ``onset`` on has a word of an action phrase (a turn...; with
+        ``motion``, a motion verb too: "actually, walk down the corridor")."""
         words, word_ids, sent_start = self.words, self.word_ids, self.ctx.sent_start
         sent = sent_start[word_ids[onset]]
+        categories = _MOTION_CATEGORIES if motion else _ACTION_CATEGORIES
         j = onset
         while j < len(words) and sent_start[word_ids[j]] == sent:
-            if self.lexicon.match(words, j, _ACTION_CATEGORIES) is not None:
+            if self.lexicon.match(words, j, categories) is not None:
                 return True
             j += 1
         return False
