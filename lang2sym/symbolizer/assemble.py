@@ -12,14 +12,18 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
+from typing import Final
 
 from ..disfluency.base import RawCue, RawRepair
 from ..guidance import Cue, Guidance, Landmark, Symbol
 from ..pipeline.features import TokenFeatures, first_from, last_before
 from ..rules.categories import SCOPE_DEFAULTS, Scope
-from ..rules.lexicon import PUNCT, SPACE, Lexicon
+from ..rules.lexicon import BIT, NUMERIC, PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
+
+#: What a hedge inside a phrase may stand right before to hedge only a distance or count of that phrase.
+_MEASURE: Final = BIT["number"] | BIT["distance_vague"] | BIT["approx"] | NUMERIC
 
 
 class _PendingCue:
@@ -166,6 +170,7 @@ class _ClauseWords:
         self.clause_word = lexicon.words("clause_word")
         self.connective = lexicon.words("connective")
         self.sentence_end = lexicon.words("sentence_end")
+        self.trailing_hedge_lead = lexicon.words("trailing_hedge_lead")
 
 
 def _offsets(phrases: list[Phrase]) -> list[range]:
@@ -259,8 +264,50 @@ class _Targets:
             return [] if before is None else self._back_from(before, cue.start, scope.max_scope or 1)
         if before is not None and scope.direction == "bidirectional" and self._boundary_follows(cue.end):
             return [self.by_position[before]]
+        measured = self._measure_holding(cue)
+        if measured is not None:  # "for maybe fifty metres", "past maybe two corners": that phrase only
+            return [measured]
         found = self._forward(cue, scope_ends)
+        if not found and scope.direction == "bidirectional" and self._ends_sentence(cue.end):
+            trailing = self._trailing_clause_of(cue.start)
+            if trailing is not None:  # "head right, but I'm not certain"
+                return [trailing]
         return found if scope.max_scope is None else found[: scope.max_scope]
+
+    def _measure_holding(self, cue: RawCue) -> int | None:
+        """The phrase that holds the cue inside a distance or count of its own (the cue right before a
+        number or a vague distance), else None."""
+        j = bisect_left(self.starts, cue.start) - 1
+        if j < 0 or self.phrases[self.by_position[j]].end < cue.end:
+            return None
+        i = self.tokens.next_kept[cue.end]
+        if i >= len(self.f) or not (self.f.masks[i] | self.f.heads[i]) & _MEASURE:
+            return None
+        return self.by_position[j]
+
+    def _ends_sentence(self, end: int) -> bool:
+        """Whether only punctuation and a trailing "though" follow token ``end`` in its sentence."""
+        f, lead = self.f, self.words.trailing_hedge_lead
+        i = self.tokens.next_kept[end]
+        while i < len(f) and f.sent_start[i] < i and (f.norms[i] in lead or f.masks[i] & PUNCT) and i - end < 4:
+            if f.texts[i] in self.words.sentence_end:
+                return True
+            i = self.tokens.next_kept[i + 1]
+        return i >= len(f) or f.sent_start[i] == i or f.texts[i] in self.words.sentence_end
+
+    def _trailing_clause_of(self, start: int) -> int | None:
+        """The sentence's last phrase before a hedge at ``start`` when only a comma, "but", "though" and the
+        like stand between (a trailing hedge clause: "bear left, I'm not sure though"), else None."""
+        f, opens, lead = self.f, self.f.sent_start[start], self.words.trailing_hedge_lead
+        i = start - 1
+        while i >= opens and start - i <= 8:
+            j = bisect_left(self.starts, i + 1) - 1
+            if j >= 0 and self.phrases[self.by_position[j]].end == i and self.starts[j] >= opens:
+                return self.by_position[j]
+            if not (i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead):
+                return None
+            i -= 1
+        return None
 
     def _back_from(self, j: int, start: int, count: int) -> list[int]:
         """The phrase at position ``j`` and the ``count - 1`` before it in the sentence of token ``start``."""

@@ -210,6 +210,10 @@ def reorder(segments: list[Segment]) -> list[Segment]:
             if len(actions) >= 2:  # "before you turn right you must go straight": one clause
                 cut = actions[0] + 1
                 order[c] = clause[cut:] + clause[:cut]
+            elif not actions and len(later := [d for d in range(c + 1, len(parts)) if parts[d]][:2]) == 2:
+                # "before you, um, turn left, go straight": a filler's commas cut the clause in two
+                x, y = later
+                order[c], order[x], order[y] = order[y], order[c], order[x]
             elif c + 1 < len(parts):
                 order[c], order[c + 1] = order[c + 1], order[c]
             break
