@@ -109,6 +109,10 @@ LEXICON_CATEGORIES: Final = {
     "landmark_end": "one-word: words that end a landmark's noun phrase (on, of, which, till...)",
     "negation_or": "one-word: 'or', 'nor': a negation drops the actions these join ('don't take the first "
     "left or the second')",
+    "number_homophone": "a recogniser's number (too, for): a count only before a count noun; value N",
+    "leave_object": "one-word: 'left' before these is the verb leave ('Dad left his bike')",
+    "discourse_right": "one-word: a sentence-initial 'Right,' before an instruction is a discourse marker",
+    "slot_after": "one-word: after these a homophone of right stands where a direction does ('then rite')",
     "homophone_right": "one-word: a recogniser's 'right' (write, rite): the direction only in a turn slot",
     "straight_away_tail": "one-word: 'straight' + these means at once ('turn left straight away'): no U",
     "count_hedge": "one-word: a hedge or filler a count reads through ('past like two corners')",

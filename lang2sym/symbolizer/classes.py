@@ -43,6 +43,7 @@ SCOPE_END: Final = BIT["scope_end"]
 DISCOURSE_MARKER: Final = BIT["discourse_marker"]
 MISHEARD_DETERMINER: Final = BIT["misheard_determiner"]
 SIDE_TAIL: Final = BIT["side_tail"]
+NUMBER_HOMOPHONE: Final = BIT["number_homophone"]
 
 
 class GrammarWords:
@@ -94,3 +95,7 @@ class GrammarWords:
         self.next_ordinal = words("next_ordinal")
         self.negation_complement = words("negation_complement")
         self.turn_around_joiner = words("turn_around_joiner")
+        self.leave_object = words("leave_object")
+        self.discourse_right = words("discourse_right")
+        self.slot_after = words("slot_after")
+        self.pause_punct = words("pause_punct")  # a filler's commas inside a count: "past, um, three junctions"

@@ -4,6 +4,7 @@ after :func:`lang2sym.symbolizer.passes.merge`:
 - :func:`join_turn_arounds`: turn-around phrases joined by nothing, a comma or "and" are one ``D`` ("turn
   round and head back"); "again" makes two; "go back down the corridor" is one ``D`` (the corridor is the
   way back);
+- :func:`turn_into_way`: a turn followed by "down the corridor" is that turn ("turn left down the hall" = L);
 - :func:`straight_to_end`: a straight phrase followed by "at the end" in its sentence is one ``U*`` ("head
   straight, and at the end go right" = U* R);
 - :func:`skip_then_ordinal`: a skip count followed by an ordinal over the same turns counts once ("skip two
@@ -40,21 +41,63 @@ def join_turn_arounds(segments: list[Segment], joiners: frozenset[str]) -> list[
     return out
 
 
-def straight_to_end(segments: list[Segment]) -> list[Segment]:
-    """A plain straight phrase before a turn "at the end" of the same sentence joins it: one ``U*``."""
+def turn_into_way(segments: list[Segment]) -> list[Segment]:
+    """A turn followed right away by a way along a corridor is that turn: "turn left down the main hallway",
+    "take a left up the little corridor" = L (the corridor is the one turned into)."""
     out: list[Segment] = []
     for s in segments:
+        prev = out[-1] if out else None
+        if (
+            prev is not None
+            and s.kind == "straight"
+            and s.rule == "sym.along"
+            and prev.kind in ("turn", "ordinal_turn", "located_turn")
+            and not prev.again
+        ):
+            out[-1] = prev.replaced(last=max(prev.last, s.last))
+            continue
+        out.append(s)
+    return out
+
+
+def straight_to_end(segments: list[Segment]) -> list[Segment]:
+    """A plain straight phrase before "at the end" in the same sentence is one ``U*``: with a turn there
+    ("head straight, and at the end go right" = U* R) or without ("straight on, and they're at the end")."""
+    out: list[Segment] = []
+    for s in segments:
+        if s.kind == "location" and s.rule == "sym.end" and not s.symbols:  # merge() emptied it
+            # after a boundary only: "straight on again at the far end of the shops" goes straight *there*
+            j = len(out) - 1
+            while j >= 0 and out[j].kind == "boundary":
+                j -= 1
+            if 0 <= j < len(out) - 1 and _joins_end(out, j):
+                out[j] = out[j].replaced(kind="end", symbols=["U*"], rule="sym.end", last=max(out[j].last, s.last))
+                continue
         if s.kind == "located_turn" and s.symbols and s.symbols[0] == "U*":
             j = len(out) - 1
             while j >= 0 and out[j].kind == "boundary":
                 j -= 1
-            if j >= 0 and out[j].kind == "straight" and out[j].symbols == ["U"] and not out[j].again:
+            if j >= 0 and _joins_end(out, j):
                 first = out[j].first
                 del out[j:]
                 out.append(s.replaced(first=min(first, s.first)))
                 continue
         out.append(s)
     return out
+
+
+def _joins_end(out: list[Segment], j: int) -> bool:
+    """Whether ``out[j]`` is a plain straight phrase that an "at the end" after it joins: not one inside an
+    "after"/"before" clause, which is executed elsewhere ("turn right after you go straight up to the top
+    corridor, and it's the door at the very end")."""
+    if out[j].kind != "straight" or out[j].symbols != ["U"]:
+        return False
+    k = j - 1
+    while k >= 0 and out[k].kind != "boundary":
+        if out[k].kind in ("after", "before"):
+            return False
+        k -= 1
+    return True
 
 
 def skip_then_ordinal(segments: list[Segment]) -> list[Segment]:

@@ -51,6 +51,8 @@ class DirectionParser:
             segments = passes.merge(segments)
             if "turn_around" in kinds:
                 segments = joins.join_turn_arounds(segments, self.words.turn_around_joiner)
+            if "straight" in kinds:
+                segments = joins.turn_into_way(segments)
             if "end" in kinds or "location" in kinds:
                 segments = joins.straight_to_end(segments)
             if "count" in kinds:

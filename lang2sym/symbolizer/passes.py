@@ -225,13 +225,16 @@ def reorder(segments: list[Segment]) -> list[Segment]:
             elif (
                 k == _first_content(segments, clause)
                 and c > 0
-                and _is_comma(segments[clause[0] - 1])
-                and any(segments[n].symbols for n in order[c - 1])
+                and _attached(segments, clause[0])
                 and sum(1 for n in clause if segments[n].symbols) == 1
             ):  # "turn right, after you go straight"; not "then after you walk ahead bear left", nor "walk
                 # ahead and after you turn left" (no main clause after it: "after" means afterwards)
-                order[c - 1], order[c] = order[c], order[c - 1]
-                break
+                pc = c - 1
+                while pc > 0 and not parts[pc]:
+                    pc -= 1  # "turning left, but only after you've walked": past the comma's empty clause
+                if any(segments[n].symbols for n in order[pc]):
+                    order[pc], order[c] = order[c], order[pc]
+                    break
     return [segments[n] for clause in order for n in clause]
 
 
@@ -240,6 +243,18 @@ def _first_content(segments: list[Segment], clause: list[int]) -> int:
         if segments[n].kind != "skip":
             return pos
     return -1
+
+
+def _attached(segments: list[Segment], n: int) -> bool:
+    """Whether the clause starting at segment ``n`` hangs on the one before it: only a comma, or a comma and
+    "but", between ("turn right, after you go straight", "turning left, but only after you've walked"); an
+    "and" or "then" joins a new step ("walk ahead and after you turn left": "after" means afterwards)."""
+    k = n - 1
+    words = []
+    while k >= 0 and segments[k].kind == "boundary":
+        words.append(segments[k].rule)
+        k -= 1
+    return bool(words) and words[-1] == "," and all(w in (",", "but") for w in words)
 
 
 def _is_comma(s: Segment) -> bool:

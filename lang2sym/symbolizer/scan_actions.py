@@ -97,6 +97,8 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     # "the second turn on the left", "the third corridor to the right", "the second on the left"
     s = r
     while s < len(w) and s < r + 2 and m[s] & TURN_NOUN:
+        if s > r and w[s] in g.turn_word and s + 1 < len(w) and m[s + 1] & DIRECTION:
+            break  # "to the next corner turn write": the verb turn
         s += 1
     if s < len(w) and w[s] in g.ordinal_side_prep:
         t = s + 1
@@ -150,10 +152,14 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     nxt = w[q + 1] if has_next else ""
     prev = w[q - 1] if has_prev else ""
     if w[q] in g.homophone_right:
-        return in_turn_slot and nxt not in g.right_adverb_after_turn  # "turn write", "take a write"
+        # "turn write", "take a write", "and then rite"; not "write it down"
+        slot = in_turn_slot or (prev in g.slot_after and not (has_next and m[q + 1] & DETERMINER))
+        return slot and nxt not in g.right_adverb_after_turn and nxt not in g.leave_object
     if w[q] in g.leave_form:
-        # "you left the lift", "once you've left the lift": the verb leave
+        # "you left the lift", "once you've left the lift", "Dad left his bike": the verb leave
         subject = has_prev and (m[q - 1] & VERB_SUBJECT or ends_subject(scanner, q))
+        if nxt in g.leave_object and not in_turn_slot and prev not in g.slot_after:
+            return False  # but "and then left, it's the last door" is a turn
         return not (subject and not in_turn_slot)
     if nxt in g.turn_word:
         return True  # "then is right turn", "it's a left turn"
@@ -163,6 +169,8 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
         return False  # "it's right after the lift", "that's right"
     if q == 0 and nxt == "," and opens_talk(scanner, q + 2):
         return False  # "Right, so you go straight...": a discourse marker
+    if q == 0 and nxt == "," and w[q] in g.discourse_right and q + 2 < len(w) and scanner.is_verb(q + 2):
+        return False  # "Right, carry on along here": a discourse marker before an instruction
     if in_turn_slot:
         # "go right ahead" is straight on; "turn right now", "take a right now" are turns
         return nxt not in g.right_adverb_after_turn or prev in g.turn_before_adverb
@@ -219,8 +227,12 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
                 end += 1
             else:
                 return None
-        if end < len(w) and (m[end] & DIRECTION or w[end] in g.to_place):
+        if end < len(w) and m[end] & DIRECTION:
             return None
+        if end < len(w) and w[end] in g.to_place:  # "keep going to the food court" = U; "to the left" is not
+            r = end + 2 if end + 1 < len(w) and m[end + 1] & DETERMINER else end + 1
+            if r < len(w) and m[r] & DIRECTION:
+                return None
         return scanner.seg("straight", p, end, ["U"], "sym.continue"), end
     return None
 

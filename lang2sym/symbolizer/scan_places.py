@@ -20,6 +20,7 @@ from .classes import (
     MISHEARD_DETERMINER,
     MOTION_VERB,
     NUMBER,
+    NUMBER_HOMOPHONE,
     ORDINAL,
     PATH_NOUN,
     PLACE_PREP,
@@ -62,7 +63,7 @@ def place(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "at the second intersection" = U then the turn; "after the second intersection" = U U."""
     w, m = scanner.words, scanner.masks
     prep = scanner.at(p, PLACE_PREP, "place_prep")
-    to = w[p] in scanner.grammar.to_place and after_verb
+    to = w[p] in scanner.grammar.to_place and (after_verb or scanner.after_straight)  # "go straight to the next corner"
     if prep is None and not to:
         return None
     q = prep.end if prep is not None else p + 1
@@ -96,9 +97,12 @@ def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     if det:
         q += 1
     if prep is not None:
-        while q < len(w) and w[q] in g.count_hedge and q - prep.end < 2:
-            q += 1  # "past like two corners", "for about three blocks"
+        # "past like two corners", "past, um, three junctions" (the filler's commas), "for about three blocks"
+        while q < len(w) and (w[q] in g.count_hedge or w[q] in g.pause_punct) and q - prep.end < 3:
+            q += 1
     number = scanner.value_at(q, NUMBER, "number")
+    if number is None and prep is not None and q + 1 < len(w) and m[q + 1] & COUNT_NOUN:
+        number = scanner.value_at(q, NUMBER_HOMOPHONE, "number_homophone")  # "past too junctions"
     if number is not None and not (det and w[q] in g.indefinite_article):
         n, size = int(number[0]), number[1]
         r = q + size
@@ -156,6 +160,8 @@ def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         if q >= len(w) or not m[q] & DIRECTION:
             return None
         end = side_tail(scanner, q + 1)
+        if end > q + 1 and q == p + 1 and p > 0 and m[p - 1] & MOTION_VERB:
+            return scanner.seg("turn", p, end, [scanner.direction(q)], "sym.side_toward"), end  # "you go in right side"
         if w[p] in g.to_place and after_verb and end == q + 1:
             return scanner.seg("turn", p, q + 1, [scanner.direction(q)], "sym.turn_to"), q + 1
         entry = entry_start(scanner, p)
@@ -165,8 +171,22 @@ def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     if m[p] & DIRECTION:
         end = side_tail(scanner, p + 1)
         if end > p + 1:
+            if toward_side(scanner, p):  # "you go left side", "then right side", "you go in right side"
+                return scanner.seg("turn", p, end, [scanner.direction(p)], "sym.side_toward"), end
             return scanner.seg("skip", p, end, [], "sym.side"), end
     return None
+
+
+def toward_side(scanner: SentenceScanner, p: int) -> bool:
+    """Whether the side phrase at word ``p`` (no preposition before it: "left side") follows a motion verb,
+    "in" after one, or "then": motion toward that side, a turn."""
+    w, m = scanner.words, scanner.masks
+    q = p - 1
+    if q >= 0 and w[q] in scanner.grammar.entry_prep:
+        q -= 1
+    if q < 0 or not w[p + 1 : p + 2] or w[p + 1] in scanner.grammar.hand_tail_start:
+        return False  # "the left-hand side", "left hand": where something is
+    return bool(m[q] & (MOTION_VERB | TURN_VERB)) or w[q] in scanner.grammar.slot_after
 
 
 def entry_start(scanner: SentenceScanner, p: int) -> int:
