@@ -25,6 +25,7 @@ class HesitationDetector:
     def __init__(self, lexicon: Lexicon, config: TrustConfig):
         self.lexicon = lexicon
         self.config = config
+        self._acronyms = lexicon.words("filler_acronym")
 
     def __call__(self, doc: Doc) -> Doc:
         f = features(doc, self.lexicon)
@@ -56,6 +57,13 @@ class HesitationDetector:
                         continue
                 markup.append(RawCue("markup", span.start, span.end, rule.id))
 
+    def _acronym(self, f: TokenFeatures, i: int) -> bool:
+        """Whether token ``i`` is a filler spelling written in capitals that is an acronym ("the ER": a
+        place). A capitalised "Um" inside a sentence stays a filler (transcripts capitalise after speaker
+        tags: "R Um no"), and so does "UMMM"."""
+        text = f.texts[i]
+        return len(text) > 1 and text.isupper() and f.norms[i] in self._acronyms
+
     def _fillers(self, f: TokenFeatures, hesitations: list[RawCue], taken: set[int]) -> None:
         words, masks, heads = f.norms, f.masks, f.heads
         for i in range(len(words)):
@@ -65,23 +73,9 @@ class HesitationDetector:
             if found is None:
                 continue
             nxt = words[i + 1] if i + 1 < len(words) else ""
-            if nxt in found.rule.not_before or _hyphenated(f, i) or not _filler_case(f, i):
+            if nxt in found.rule.not_before or _hyphenated(f, i) or self._acronym(f, i):
                 continue
             hesitations.append(RawCue("filler", i, i + 1, found.rule.id))
-
-
-def _filler_case(f: TokenFeatures, i: int) -> bool:
-    """Whether token ``i`` is written as a filler is: in lower case, or capitalised at a sentence start.
-    "ER" in capitals ("to the ER") is a place, and so is a capitalised "Er" inside a sentence."""
-    text = f.texts[i]
-    if text.islower():
-        return True
-    return text[:1].isupper() and (len(text) == 1 or text[1:].islower()) and _opens_sentence(f, i)
-
-
-def _opens_sentence(f: TokenFeatures, i: int) -> bool:
-    """Whether only punctuation (an opening quote) stands between token ``i`` and its sentence start."""
-    return all(f.masks[j] & (PUNCT | SPACE) for j in range(f.sent_start[i], i))
 
 
 def _hyphenated(f: TokenFeatures, i: int) -> bool:

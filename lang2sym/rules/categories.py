@@ -15,6 +15,7 @@ from ..frozen import reduce_frozen
 #: Categories read by the disfluency detectors.
 CUE_CATEGORIES: Final = {
     "filler": "a filled pause (uh, um): hesitation",
+    "filler_acronym": "one-word: filler spellings that are acronyms when written in capitals (ER)",
     "editing_term": "a word that announces a repair (I mean, sorry, no)",
     "uncertainty": "a hedge (probably, I think)",
     "booster": "a certainty booster; ends an uncertainty scope",

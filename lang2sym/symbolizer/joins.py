@@ -108,7 +108,7 @@ def skip_then_ordinal(segments: list[Segment]) -> list[Segment]:
             j = len(out) - 1
             while j >= 0 and out[j].kind == "boundary":
                 j -= 1
-            if j >= 0 and out[j].kind == "count" and out[j].rule == "sym.count_skip" and s.value > out[j].value:
+            if j >= 0 and out[j].kind == "count" and 0 < -out[j].value < s.value:
                 out[j] = out[j].replaced(kind="skip_counted", symbols=[])
         out.append(s)
     return out

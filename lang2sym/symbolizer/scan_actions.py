@@ -229,6 +229,8 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
                 return None
         if end < len(w) and m[end] & DIRECTION:
             return None
+        if w[end - 1] in g.side_prep and end + 1 < len(w) and m[end] & DETERMINER and m[end + 1] & DIRECTION:
+            return None  # "keeping on the left-hand side": where to stay, not straight on
         if end < len(w) and w[end] in g.to_place:  # "keep going to the food court" = U; "to the left" is not
             r = end + 2 if end + 1 < len(w) and m[end + 1] & DETERMINER else end + 1
             if r < len(w) and m[r] & DIRECTION:

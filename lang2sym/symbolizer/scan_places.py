@@ -109,8 +109,8 @@ def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         if r < len(w) and w[r] in g.count_more:
             r += 1
         if r < len(w) and m[r] & COUNT_NOUN:
-            rule = "sym.count_skip" if w[p] in g.skip_prep else "sym.count"
-            return scanner.seg("count", p, r + 1, ["U"] * n, rule, value=n), r + 1
+            skip = w[p] in g.skip_prep  # value -n: a skip count, which an ordinal after it may replace
+            return scanner.seg("count", p, r + 1, ["U"] * n, "sym.count", value=-n if skip else n), r + 1
         return None
     if prep is None:
         return None
@@ -157,15 +157,15 @@ def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
             q = slip.end  # a speech-recogniser "on you're left"
         if q < len(w) and w[q] in g.side_intensifier:
             q += 1
-        if q >= len(w) or not m[q] & DIRECTION:
-            return None
+        if q >= len(w) or not m[q] & DIRECTION or (w[q] in g.homophone_right and q == p + 1):
+            return None  # "to write": a homophone of right stands for it only after "your", "the"
         end = side_tail(scanner, q + 1)
         if end > q + 1 and q == p + 1 and p > 0 and m[p - 1] & MOTION_VERB:
             return scanner.seg("turn", p, end, [scanner.direction(q)], "sym.side_toward"), end  # "you go in right side"
         if w[p] in g.to_place and after_verb and end == q + 1:
             return scanner.seg("turn", p, q + 1, [scanner.direction(q)], "sym.turn_to"), q + 1
-        entry = entry_start(scanner, p)
-        if entry >= 0:  # "go through the doorway on your right", "take the door on the left"
+        entry = entry_start(scanner, p) if not (end < len(w) and w[end] in g.path_of) else -1
+        if entry >= 0:  # (not "the room to the right of the oven": that side is the oven's)  # "go through the doorway on your right", "take the door on the left"
             return scanner.seg("turn", entry, end, [scanner.direction(q)], "sym.side_entry"), end
         return scanner.seg("skip", p, end, [], "sym.side"), end
     if m[p] & DIRECTION:
@@ -184,7 +184,7 @@ def toward_side(scanner: SentenceScanner, p: int) -> bool:
     q = p - 1
     if q >= 0 and w[q] in scanner.grammar.entry_prep:
         q -= 1
-    if q < 0 or not w[p + 1 : p + 2] or w[p + 1] in scanner.grammar.hand_tail_start:
+    if q < 0 or not w[p + 1 : p + 2] or w[p + 1] in scanner.grammar.hand_tail_start or w[p] in scanner.grammar.homophone_right:
         return False  # "the left-hand side", "left hand": where something is
     return bool(m[q] & (MOTION_VERB | TURN_VERB)) or w[q] in scanner.grammar.slot_after
 

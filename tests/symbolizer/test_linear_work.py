@@ -37,7 +37,10 @@ SHAPES = [
     "turn left. sorry, ",
     "I think maybe ",  # sentence end and scope ends searched per hedge
     "turn left I think ",
-    "I think you go left then ",
+    # (not "I think you go left then ": since "then" makes each copy a new action rather than a repetition,
+    # N hedges in one unpunctuated sentence each change every later symbol, so that output is N^2 long)
+    "I think you go left. ",
+    "I think you go left then right. ",
     "go left then uh go straight then uh turn right and ",  # a pass over all phrases per hesitation
     "uh um ",
     "the uh ",
