@@ -13,6 +13,8 @@ after :func:`lang2sym.symbolizer.passes.merge`:
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from .segments import Segment
 
 
@@ -41,9 +43,10 @@ def join_turn_arounds(segments: list[Segment], joiners: frozenset[str]) -> list[
     return out
 
 
-def turn_into_way(segments: list[Segment]) -> list[Segment]:
+def turn_into_way(segments: list[Segment], verb_at: Callable[[int], bool]) -> list[Segment]:
     """A turn followed right away by a way along a corridor is that turn: "turn left down the main hallway",
-    "take a left up the little corridor" = L (the corridor is the one turned into)."""
+    "take a left up the little corridor" = L (the corridor is the one turned into); not when a verb of its
+    own opens the way ("go left go along the corridor": two phrases). ``verb_at(token)``: is it a verb?"""
     out: list[Segment] = []
     for s in segments:
         prev = out[-1] if out else None
@@ -53,6 +56,7 @@ def turn_into_way(segments: list[Segment]) -> list[Segment]:
             and s.rule == "sym.along"
             and prev.kind in ("turn", "ordinal_turn", "located_turn")
             and not prev.again
+            and not verb_at(s.first)
         ):
             out[-1] = prev.replaced(last=max(prev.last, s.last))
             continue

@@ -52,7 +52,7 @@ class DirectionParser:
             if "turn_around" in kinds:
                 segments = joins.join_turn_arounds(segments, self.words.turn_around_joiner)
             if "straight" in kinds:
-                segments = joins.turn_into_way(segments)
+                segments = joins.turn_into_way(segments, scanner.is_verb_token)
             if "end" in kinds or "location" in kinds:
                 segments = joins.straight_to_end(segments)
             if "count" in kinds:

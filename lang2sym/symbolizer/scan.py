@@ -10,6 +10,7 @@ None. A scanner is made per sentence (``w``: the words' normalised texts, ``m``/
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from collections.abc import Callable
 from typing import Final
 
@@ -159,6 +160,11 @@ class SentenceScanner:
         return bool((self.masks[p] | self.heads[p]) & _VERB) and (
             bool(self.masks[p] & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
         )
+
+    def is_verb_token(self, token: int) -> bool:
+        """:meth:`is_verb` of the word that is Doc token ``token`` (False if it is not in the sentence)."""
+        p = bisect_left(self.idx, token)
+        return p < len(self.idx) and self.idx[p] == token and self.is_verb(p)
 
     def is_filler_word(self, p: int) -> bool:
         """Whether word ``p`` may stand between a verb and its action ("take the sharp left")."""
