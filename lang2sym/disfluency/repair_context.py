@@ -29,6 +29,7 @@ class RepairWords:
         self.pause_punct = words("pause_punct")
         self.rough_opener = words("rough_opener")
         self.clause_word = words("clause_word")
+        self.adverb_right = words("discourse_right")  # "right" is also an adverb ("right past the lifts")
 
 
 def next_same(words: list[str]) -> list[int]:

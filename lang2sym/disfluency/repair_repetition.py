@@ -146,6 +146,10 @@ def _copy_follows(
         return False
     if size == 1 and words[n].isdigit():
         return False  # "1 1" is read out, not stuttered
+    after = second + size
+    if size == 1 and after < len(words) and words[n] in ctx.lists.adverb_right:
+        if ctx.lexicon.is_word(words[after], "right_adverb_always", "right_adverb_next"):
+            return False  # "hang a right right past the lifts": the second "right" is the adverb
     if ctx.clitic_after(word_ids[second + size - 1]) != ctx.clitic_after(word_ids[n + size - 1]):
         return False  # "after that, that's the library": "that" and "that's" are different words
     masks = ctx.masks

@@ -113,6 +113,8 @@ LEXICON_CATEGORIES: Final = {
     "number_homophone": "a recogniser's number (too, for): a count only before a count noun; value N",
     "leave_object": "one-word: 'left' before these is the verb leave ('Dad left his bike')",
     "discourse_right": "one-word: a sentence-initial 'Right,' before an instruction is a discourse marker",
+    "turn_place_noun": "one-word: ', right at the top': a turn before 'at the' + these after a comma",
+    "perfect_aux": "one-word: a verb after these tells what was done ('you've walked straight past it')",
     "slot_after": "one-word: after these a homophone of right stands where a direction does ('then rite')",
     "homophone_right": "one-word: a recogniser's 'right' (write, rite): the direction only in a turn slot",
     "straight_away_tail": "one-word: 'straight' + these means at once ('turn left straight away'): no U",
@@ -123,8 +125,8 @@ LEXICON_CATEGORIES: Final = {
     "entry_stop": "one-word: words between an entry and a side location that make it describe something else",
     "next_ordinal": "one-word: 'next': after a negated turn 'the next one' counts from it",
     "negation_complement": "one-word: after 'not' these show it negates no direction ('not too far')",
-    "trailing_hedge_lead": "one-word: what may stand between a sentence's last phrase and a trailing hedge "
-    "clause ('but', a comma)",
+    "trailing_hedge_lead": "one-word: what may follow a trailing hedge clause ('I'm not sure though'), which "
+    "then hedges its sentence's last phrase",
     "turn_around_joiner": "one-word: what may join turn-around phrases that are one D (a comma, 'and')",
     "clause_word": "one-word: words that start a clause: a repair's rough copy holds none, and a repair's "
     "phrase is sought within them",

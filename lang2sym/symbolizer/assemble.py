@@ -268,7 +268,7 @@ class _Targets:
         if measured is not None:  # "for maybe fifty metres", "past maybe two corners": that phrase only
             return [measured]
         found = self._forward(cue, scope_ends)
-        if not found and scope.direction == "bidirectional" and self._ends_sentence(cue.end):
+        if not found and scope.direction == "bidirectional" and self._closes_clause(cue.end):
             trailing = self._trailing_clause_of(cue.start)
             if trailing is not None:  # "head right, but I'm not certain"
                 return [trailing]
@@ -285,29 +285,32 @@ class _Targets:
             return None
         return self.by_position[j]
 
-    def _ends_sentence(self, end: int) -> bool:
-        """Whether only punctuation and a trailing "though" follow token ``end`` in its sentence."""
-        f, lead = self.f, self.words.trailing_hedge_lead
+    def _closes_clause(self, end: int) -> bool:
+        """Whether the hedge ending at token ``end`` is a clause of its own: the text, its sentence, a comma
+        or a "though" follows ("it's a left, I'm not sure though, I normally use A"), not a clause it would
+        hedge ("maybe classroom two is there")."""
+        f = self.f
         i = self.tokens.next_kept[end]
-        while i < len(f) and f.sent_start[i] < i and (f.norms[i] in lead or f.masks[i] & PUNCT) and i - end < 4:
-            if f.texts[i] in self.words.sentence_end:
-                return True
-            i = self.tokens.next_kept[i + 1]
-        return i >= len(f) or f.sent_start[i] == i or f.texts[i] in self.words.sentence_end
+        return (
+            i >= len(f)
+            or f.sent_start[i] == i
+            or bool(f.masks[i] & PUNCT)
+            or f.norms[i] in self.words.trailing_hedge_lead
+        )
 
     def _trailing_clause_of(self, start: int) -> int | None:
-        """The sentence's last phrase before a hedge at ``start`` when only a comma, "but", "though" and the
-        like stand between (a trailing hedge clause: "bear left, I'm not sure though"), else None."""
+        """The last phrase of the sentence before a hedge at ``start`` (that closes its clause and has no
+        phrase after it in its sentence), when only a comma, "but" and the like stand between (a trailing
+        hedge clause: "bear left, I'm not sure though"), else None."""
         f, opens, lead = self.f, self.f.sent_start[start], self.words.trailing_hedge_lead
-        i = start - 1
-        while i >= opens and start - i <= 8:
-            j = bisect_left(self.starts, i + 1) - 1
-            if j >= 0 and self.phrases[self.by_position[j]].end == i and self.starts[j] >= opens:
-                return self.by_position[j]
-            if not (i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead):
+        j = bisect_left(self.starts, start) - 1
+        if j < 0 or self.starts[j] < opens:
+            return None
+        # only a comma, "but" and the like between: not "go straight, the escalators are down there I think"
+        for i in range(start - 1, self.phrases[self.by_position[j]].end, -1):
+            if start - i > 8 or not (i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead):
                 return None
-            i -= 1
-        return None
+        return self.by_position[j]
 
     def _back_from(self, j: int, start: int, count: int) -> list[int]:
         """The phrase at position ``j`` and the ``count - 1`` before it in the sentence of token ``start``."""

@@ -49,16 +49,19 @@ def turn_into_way(segments: list[Segment], verb_at: Callable[[int], bool]) -> li
     own opens the way ("go left go along the corridor": two phrases). ``verb_at(token)``: is it a verb?"""
     out: list[Segment] = []
     for s in segments:
-        prev = out[-1] if out else None
+        comma = bool(out) and out[-1].kind == "boundary" and out[-1].rule == ","  # "the first right, down to"
+        prev = out[-2] if comma and len(out) > 1 else (out[-1] if out else None)
         if (
             prev is not None
             and s.kind == "straight"
             and s.rule == "sym.along"
             and prev.kind in ("turn", "ordinal_turn", "located_turn")
-            and not prev.again
             and not verb_at(s.first)
         ):
+            if comma:
+                out.pop()
             out[-1] = prev.replaced(last=max(prev.last, s.last))
+            out[-1].again = prev.again
             continue
         out.append(s)
     return out
@@ -81,8 +84,8 @@ def straight_to_end(segments: list[Segment]) -> list[Segment]:
             j = len(out) - 1
             while j >= 0 and out[j].kind == "boundary":
                 j -= 1
-            if j >= 0 and _joins_end(out, j):
-                first = out[j].first
+            if j >= 0 and (_joins_end(out, j) or out[j].kind == "end"):
+                first = out[j].first  # "all the way, and at the end hang a left": one U*
                 del out[j:]
                 out.append(s.replaced(first=min(first, s.first)))
                 continue

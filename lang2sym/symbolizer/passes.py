@@ -162,7 +162,7 @@ def _merge_pair(a: Segment, b: Segment) -> Segment | None:
         return keep.replaced(first=first, last=last)
     if a.kind == "straight" and b.kind == "location" and b.symbols != ["U*"]:
         return b.replaced(first=first, last=last)  # "go straight to the second intersection"
-    if a.kind in ("turn", "ordinal_turn") and b.kind == "location":
+    if a.kind in ("turn", "ordinal_turn") and b.kind == "location" and "U*" not in a.symbols:
         # "turn left at the end" / "turn left at the second intersection": the place comes first
         return a.replaced(
             kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, first=first, last=last

@@ -28,6 +28,8 @@ from .classes import (
     COUNT_NOUN,
     DETERMINER,
     DIRECTION,
+    DISCOURSE_MARKER,
+    END,
     LANDMARK_PREP,
     MOTION_VERB,
     NEGATION,
@@ -59,7 +61,7 @@ _ENDS_NOUN_PHRASE: Final = (
 class SentenceScanner:
     """Reads one sentence into :class:`Segment` s."""
 
-    __slots__ = ("lex", "g", "idx", "w", "m", "h", "after_straight", "kinds", "_dispatch")
+    __slots__ = ("lex", "g", "idx", "w", "m", "h", "doc_masks", "after_straight", "kinds", "_dispatch")
 
     def __init__(
         self,
@@ -78,6 +80,7 @@ class SentenceScanner:
         self.words: list[str] = norms if whole else [norms[i] for i in idx]
         self.masks: list[int] = masks if whole else pick(masks, idx)
         self.heads: list[int] = heads if whole else pick(heads, idx)
+        self.doc_masks = masks  # every token's, the ones read through too
         self.after_straight = False
         self.kinds: set[str] = set()  # the kinds of the segments made: which sentence passes have work
         self._dispatch = dispatch
@@ -109,6 +112,9 @@ class SentenceScanner:
             kind = seg.kind
             if kind not in ("boundary", "skip") and verb_at is not None and seg.symbols:
                 seg.first = idx[verb_at]
+                if self.tells_what_was_done(verb_at):
+                    seg = seg.replaced(kind="described", symbols=[])  # "you've walked straight past it"
+                    kind = "described"
             if kind == "boundary" or seg.symbols or kind in ("negation", "before", "after"):
                 verb_at = None
             if kind in ("distance", "tail"):
@@ -161,6 +167,25 @@ class SentenceScanner:
             bool(self.masks[p] & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
         )
 
+    def tells_what_was_done(self, v: int) -> bool:
+        """Whether the verb at word ``v`` is in the perfect ("you've walked straight past it", "you've gone
+        too far"): what the listener has done, no instruction, unless an "after"/"once"/"when" opens its
+        clause ("once you've turned left at the bottom, keep going")."""
+        if v == 0 or not (self.words[v - 1] in self.grammar.perfect_aux or actions.ends_subject(self, v)):
+            return False  # ("you've" is a two-word subject: the tokenizer splits a lone "'ve")
+        q = v - 1
+        while q >= 0 and v - q <= 6 and not self.is_boundary(q):
+            if (self.masks[q] | self.heads[q]) & (AFTER | BEFORE):
+                return False
+            q -= 1
+        return True
+
+    def marker_after(self, p: int) -> bool:
+        """Whether a discourse marker read through (with its commas) stands right after word ``p``."""
+        if p + 1 >= len(self.idx):
+            return False
+        return any(self.doc_masks[i] & DISCOURSE_MARKER for i in range(self.idx[p] + 1, self.idx[p + 1]))
+
     def is_verb_token(self, token: int) -> bool:
         """:meth:`is_verb` of the word that is Doc token ``token`` (False if it is not in the sentence)."""
         p = bisect_left(self.idx, token)
@@ -198,8 +223,11 @@ class SentenceScanner:
     def ends_noun_phrase(self, q: int) -> bool:
         if self.is_boundary(q) or self.masks[q] & _ENDS_NOUN_PHRASE or self.words[q] in self.grammar.landmark_end:
             return True
-        # an action starts: "you need to double back", "after again straight"
-        return bool(self.heads[q] & TURN_AROUND) and self.lex.match(self.words, q, "turn_around") is not None
+        # an action starts: "you need to double back", "through the gowning room all the way"
+        h = self.heads[q]
+        if h & TURN_AROUND and self.lex.match(self.words, q, "turn_around") is not None:
+            return True
+        return bool(h & END) and self.lex.match(self.words, q, "end") is not None
 
 
 #: A scanning rule: (scanner, position, a verb shortly before?) -> (segment, next position) or None.

@@ -171,6 +171,10 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
         return False  # "Right, so you go straight...": a discourse marker
     if q == 0 and nxt == "," and w[q] in g.discourse_right and q + 2 < len(w) and scanner.is_verb(q + 2):
         return False  # "Right, carry on along here": a discourse marker before an instruction
+    if (q == 0 or prev == ",") and w[q] in g.discourse_right and scanner.marker_after(q):
+        return False  # "Right, well, ...", "Lecture hall A, right, okay, ...": the marker was read through
+    if prev == "," and nxt in g.side_prep and q >= 2 and m[q - 2] & (DIRECTION | STRAIGHT) and turn_place(scanner, q + 2):
+        return True  # "first left, right at the top": an elliptical turn in a list of turns
     if in_turn_slot:
         # "go right ahead" is straight on; "turn right now", "take a right now" are turns
         return nxt not in g.right_adverb_after_turn or prev in g.turn_before_adverb
@@ -179,6 +183,13 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     if has_prev and m[q - 1] & BOUNDARY and not m[q - 1] & PUNCT:
         return True  # "then right at the corner"; after a bare comma a preposition still makes an adverb
     return not (has_next and m[q + 1] & RIGHT_ADVERB_NEXT)
+
+
+def turn_place(scanner: SentenceScanner, r: int) -> bool:
+    """Whether words ``r``.. are "(the) top/bottom/end/corner...": where a corridor ends or meets another."""
+    if r < len(scanner.words) and scanner.masks[r] & DETERMINER:
+        r += 1
+    return r < len(scanner.words) and scanner.words[r] in scanner.grammar.turn_place_noun
 
 
 def ends_subject(scanner: SentenceScanner, q: int) -> bool:
@@ -204,6 +215,8 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     if m[p] & ALONG_PREP and p > 0 and m[p - 1] & MOTION_VERB and p + 1 < len(w) and w[p + 1] in g.along_goal:
         # "go down to the main gallery", "walk up to the desk": along the way to a landmark
         return scanner.seg("straight", p, p + 1, ["U"], "sym.along"), p + 1
+    if m[p] & ALONG_PREP and p > 0 and m[p - 1] & COPULA:
+        return None  # "it's along the office corridor": where it is
     if m[p] & ALONG_PREP or w[p] in g.follow_verb:
         q = p + 1
         if q < len(w) and m[q] & DETERMINER:

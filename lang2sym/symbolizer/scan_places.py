@@ -93,6 +93,8 @@ def count_phrase(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     q = prep.end if prep is not None else p
     if prep is None and not (after_verb or scanner.after_straight):
         return None  # "two blocks" counts only after a verb: "go straight two blocks"
+    if prep is None and p > 0 and w[p - 1] in g.to_place:
+        return None  # "you'll come to a crossroads": a place, not a count
     det = q < len(w) and w[q] in g.count_determiner
     if det:
         q += 1
