@@ -48,7 +48,8 @@ class RepairDetector:
             repairs += editing_term_repairs(ctx, word_ids)
         if f.present & CUTOFF:
             repairs += cutoffs(ctx, word_ids, _used(repairs))
-        used = _used(repairs)
+        # a repetition may lie inside another repair's repair ("no-no walk straight and turn turn left")
+        used = _used(repairs, with_repair=False)
         repairs += repetitions(ctx, [i for i in word_ids if i not in used] if used else word_ids)
         repairs += repeats_into_reparanda(ctx, word_ids, repairs)
         # A rough copy may start at another repair's repair: "we we should we must", "you j-- you're
@@ -58,10 +59,10 @@ class RepairDetector:
         return sorted(repairs, key=lambda r: r.reparandum[0])
 
 
-def _used(repairs: list[RawRepair]) -> set[int]:
-    """Tokens of the reparanda, repairs and interregna."""
+def _used(repairs: list[RawRepair], with_repair: bool = True) -> set[int]:
+    """Tokens of the reparanda, interregna and (``with_repair``) repairs."""
     out: set[int] = set()
     for r in repairs:
-        for a, b in (r.reparandum, r.repair, r.interregnum or (0, 0)):
+        for a, b in (r.reparandum, r.repair if with_repair else (0, 0), r.interregnum or (0, 0)):
             out.update(range(a, b))
     return out

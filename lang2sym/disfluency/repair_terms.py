@@ -33,7 +33,7 @@ _SUBSTITUTABLE: Final = frozenset({"name", "number"})
 _ROUTE_CLASSES: Final = frozenset({"direction", "ordinal"})
 # Words whose presence before "actually" shows an action phrase was said.
 _ACTION_CATEGORIES: Final = ("direction", "straight", "turn_around", "end", "ordinal")
-_MOTION_CATEGORIES: Final = (*_ACTION_CATEGORIES, "motion_verb")
+_MOTION_CATEGORIES: Final = (*_ACTION_CATEGORIES, "motion_verb", "count_noun")  # "through three, actually, two junctions"
 
 
 def editing_term_repairs(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
@@ -159,7 +159,7 @@ class _TermSearch:
             # "actually" repairs only an action phrase before it, and only with one after it that replaces it
             # ("turn left, actually it is easy" repairs nothing)
             first = ctx.window_floor(word_ids, k, scope=rule.scope or TERM_SCOPE)
-            before = any(self.lexicon.match(words, j, _ACTION_CATEGORIES) for j in range(first, k))
+            before = any(self.lexicon.match(words, j, _MOTION_CATEGORIES) for j in range(first, k))
             return before and found.end < len(words) and self.gives_direction(found.end, motion=True)
         return True
 
@@ -288,11 +288,14 @@ class _TermSearch:
         # 1. a rough copy (the same word), else 2. a word of the same class. Directions and ordinals take
         # whichever is nearer the term: "the second right, my bad, left" replaces "right", not everything
         # back to an earlier "left"; elsewhere the copy is the better sign ("the words X, no no, the words").
-        copy = next((j for j in range(k - 1, first - 1, -1) if words[j] == target), None)
+        copy = next(
+            (j for j in range(k - 1, first - 1, -1) if words[j] == target and not self.noun_turn(j, target_class)),
+            None,
+        )  # not the noun in "take a right turn, wait, turn around"
         same = None
         if target_class:
             same = next((j for j in range(k - 1, first - 1, -1) if self.same_class(j, target_class)), None)
-        nearer_wins = target_class in _ROUTE_CLASSES
+        nearer_wins = target_class in _ROUTE_CLASSES or target_class == "motion"
         if copy is not None and (same is None or not nearer_wins or copy >= same):
             return self.with_preposition(copy, first, restart)
         if same is not None:
@@ -302,6 +305,13 @@ class _TermSearch:
             return self.with_preposition(j, first, restart)
         if restart:
             return first  # 3. the whole question is begun again: "Sophocles demonstrated or uh why does..."
+        if target_class == "motion":
+            # a new action phrase replaces the whole one before the term, back to its clause's start: "and
+            # then first left, umm actually, go as far as you can"
+            j = k
+            while j - 1 >= first and words[j - 1] not in ctx.lists.clause_word:
+                j -= 1
+            return j if j < k else None
         return self.content_run_start(k, onset, first)
 
     def content_run_start(self, k: int, onset: int, first: int) -> int | None:
@@ -333,12 +343,16 @@ class _TermSearch:
         words = self.words
         if self.ctx.word_class(words[j], self.word_ids[j]) != target_class:
             return False
-        # "make a left turn, scratch that, walk", "the first turn on the left, sorry, go right": after an
-        # article, a direction or an ordinal, "turn" is a noun, not the verb a repair restarts
-        if target_class != "motion" or j == 0:
-            return True
-        prev = words[j - 1]
-        return not (prev in ("a", "an", "the", "left", "right") or self.ctx.word_class(prev) == "ordinal")
+        return not self.noun_turn(j, target_class)
+
+    def noun_turn(self, j: int, target_class: str) -> bool:
+        """Whether the motion word at ``j`` is a noun: after an article, a direction or an ordinal of its
+        sentence ("make a left turn, scratch that, walk", "the first turn on the left, sorry, go right"),
+        not the verb a repair restarts ("Hang" after "...right." opens a sentence: a verb)."""
+        if target_class != "motion" or j == 0 or self.ctx.new_sentence(self.word_ids, j):
+            return False
+        prev = self.words[j - 1]
+        return prev in ("a", "an", "the", "left", "right") or self.ctx.word_class(prev) == "ordinal"
 
     def with_preposition(self, j: int, first: int, restart: bool) -> int:
         """A restarted question's wh-word takes along the preposition that opens the sentence: "In what
