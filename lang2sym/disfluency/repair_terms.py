@@ -33,7 +33,11 @@ _SUBSTITUTABLE: Final = frozenset({"name", "number"})
 _ROUTE_CLASSES: Final = frozenset({"direction", "ordinal"})
 # Words whose presence before "actually" shows an action phrase was said.
 _ACTION_CATEGORIES: Final = ("direction", "straight", "turn_around", "end", "ordinal")
-_MOTION_CATEGORIES: Final = (*_ACTION_CATEGORIES, "motion_verb", "count_noun")  # "through three, actually, two junctions"
+_MOTION_CATEGORIES: Final = (
+    *_ACTION_CATEGORIES,
+    "motion_verb",
+    "count_noun",
+)  # "through three, actually, two junctions"
 
 
 def editing_term_repairs(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
@@ -289,7 +293,11 @@ class _TermSearch:
         # whichever is nearer the term: "the second right, my bad, left" replaces "right", not everything
         # back to an earlier "left"; elsewhere the copy is the better sign ("the words X, no no, the words").
         copy = next(
-            (j for j in range(k - 1, first - 1, -1) if words[j] == target and not self.noun_turn(j, target_class)),
+            (
+                j
+                for j in range(k - 1, first - 1, -1)
+                if words[j] == target and not self.noun_turn(j, target_class)
+            ),
             None,
         )  # not the noun in "take a right turn, wait, turn around"
         same = None

@@ -308,7 +308,9 @@ class _Targets:
             return None
         # only a comma, "but" and the like between: not "go straight, the escalators are down there I think"
         for i in range(start - 1, self.phrases[self.by_position[j]].end, -1):
-            if start - i > 8 or not (i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead):
+            if start - i > 8 or not (
+                i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead
+            ):
                 return None
         return self.by_position[j]
 

@@ -98,6 +98,8 @@ class GrammarWords:
         self.leave_object = words("leave_object")
         self.discourse_right = words("discourse_right")
         self.slot_after = words("slot_after")
-        self.pause_punct = words("pause_punct")  # a filler's commas inside a count: "past, um, three junctions"
+        self.pause_punct = words(
+            "pause_punct"
+        )  # a filler's commas inside a count: "past, um, three junctions"
         self.turn_place_noun = words("turn_place_noun")
         self.perfect_aux = words("perfect_aux")

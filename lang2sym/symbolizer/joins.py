@@ -28,7 +28,9 @@ def join_turn_arounds(segments: list[Segment], joiners: frozenset[str]) -> list[
             between = out[last_d + 1 :]
             joined = all(b.kind == "boundary" and b.rule in joiners and b.first == b.last for b in between)
             if joined and not out[last_d].again:
-                if s.kind == "turn_around" or (not between and s.kind == "straight" and s.rule == "sym.along"):
+                if s.kind == "turn_around" or (
+                    not between and s.kind == "straight" and s.rule == "sym.along"
+                ):
                     d = out[last_d]
                     out[last_d] = d.replaced(last=max(d.last, s.last))
                     out[last_d].again = s.again
@@ -78,7 +80,9 @@ def straight_to_end(segments: list[Segment]) -> list[Segment]:
             while j >= 0 and out[j].kind == "boundary":
                 j -= 1
             if 0 <= j < len(out) - 1 and _joins_end(out, j):
-                out[j] = out[j].replaced(kind="end", symbols=["U*"], rule="sym.end", last=max(out[j].last, s.last))
+                out[j] = out[j].replaced(
+                    kind="end", symbols=["U*"], rule="sym.end", last=max(out[j].last, s.last)
+                )
                 continue
         if s.kind == "located_turn" and s.symbols and s.symbols[0] == "U*":
             j = len(out) - 1

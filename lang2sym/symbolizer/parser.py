@@ -44,7 +44,12 @@ class DirectionParser:
             kinds = scanner.kinds
             if "negation" in kinds:
                 segments = passes.negate(
-                    segments, hint_list, scanner.idx, scanner.words, self.words.negation_or, self.words.negation_complement
+                    segments,
+                    hint_list,
+                    scanner.idx,
+                    scanner.words,
+                    self.words.negation_or,
+                    self.words.negation_complement,
                 )
             if "bare_ordinal" in kinds:
                 segments = passes.inherit_bare_ordinals(segments, hint_list)

@@ -41,7 +41,8 @@ def negate(
     """A negation drops the next action of its clause, and the ones joined to it by "or"/"nor" (``ors``),
     unless a word of ``complements`` follows it ("not too far": it negates no direction). The turns it drops
     go into ``hints`` (sorted (token, direction) pairs); a dropped turn keeps, as its value, the gateway it
-    stood for ("this right" = 1), from which "the next one" counts. ``idx``/``words``: the sentence's tokens."""
+    stood for ("this right" = 1), from which "the next one" counts. ``idx``/``words``: the sentence's
+    tokens."""
     out = list(segments)
     joins: list[int] | None = None  # token indices of "or"/"nor" in this sentence, built when needed
     for clause in clauses(segments):

@@ -4,8 +4,8 @@ may start at a word, and the word tests the rules share.
 The rules themselves are in :mod:`.scan_actions` (turns, straight, "turn around", boundaries, modifiers) and
 :mod:`.scan_places` (places, counts, distances, side locations, ends). Each takes the scanner, a position
 ``p`` in the sentence and whether a verb came shortly before, and returns ``(Segment, next position)`` or
-None. A scanner is made per sentence (``w``: the words' normalised texts, ``m``/``h``: their masks and heads,
-``idx``: their Doc token indices), so nothing of one text stays on the parser.
+None. A scanner is made per sentence (``words``: the words' normalised texts, ``masks``/``heads``: their
+masks and heads, ``idx``: their Doc token indices), so nothing of one text stays on the parser.
 """
 
 from __future__ import annotations
@@ -61,12 +61,23 @@ _ENDS_NOUN_PHRASE: Final = (
 class SentenceScanner:
     """Reads one sentence into :class:`Segment` s."""
 
-    __slots__ = ("lex", "g", "idx", "w", "m", "h", "doc_masks", "after_straight", "kinds", "_dispatch")
+    __slots__ = (
+        "lex",
+        "grammar",
+        "idx",
+        "words",
+        "masks",
+        "heads",
+        "doc_masks",
+        "after_straight",
+        "kinds",
+        "_dispatch",
+    )
 
     def __init__(
         self,
         lex: Lexicon,
-        g: GrammarWords,
+        grammar: GrammarWords,
         idx: list[int],
         norms: list[str],
         masks: list[int],
@@ -74,7 +85,7 @@ class SentenceScanner:
         dispatch: RuleDispatch,
     ):
         self.lex = lex
-        self.grammar = g
+        self.grammar = grammar
         self.idx = idx
         whole = len(idx) == len(norms)  # a sentence of every token: the Doc's lists, read and never changed
         self.words: list[str] = norms if whole else [norms[i] for i in idx]
@@ -163,8 +174,9 @@ class SentenceScanner:
         return str(found.rule.value) if found is not None else ""
 
     def is_verb(self, p: int) -> bool:
-        return bool((self.masks[p] | self.heads[p]) & _VERB) and (
-            bool(self.masks[p] & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
+        mask = self.masks[p]
+        return bool((mask | self.heads[p]) & _VERB) and (
+            bool(mask & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
         )
 
     def tells_what_was_done(self, v: int) -> bool:
@@ -221,7 +233,8 @@ class SentenceScanner:
         return start, q
 
     def ends_noun_phrase(self, q: int) -> bool:
-        if self.is_boundary(q) or self.masks[q] & _ENDS_NOUN_PHRASE or self.words[q] in self.grammar.landmark_end:
+        grammar = self.grammar
+        if self.is_boundary(q) or self.masks[q] & _ENDS_NOUN_PHRASE or self.words[q] in grammar.landmark_end:
             return True
         # an action starts: "you need to double back", "through the gowning room all the way"
         h = self.heads[q]
@@ -250,8 +263,8 @@ RULES: Final[tuple[tuple[Rule, int, str | None], ...]] = (
 
 
 def apply_rule(n: int, scanner: SentenceScanner, p: int, after_verb: bool) -> tuple[Segment, int] | None:
-    """``RULES[n][0](scanner, p, after_verb)``, called by name: compiled, that is a direct C call, where a call
-    through the tuple goes through Python's calling convention and costs more than most rules take."""
+    """``RULES[n][0](scanner, p, after_verb)``, called by name: compiled, that is a direct C call, where a
+    call through the tuple goes through Python's calling convention and costs more than most rules take."""
     if n == 0:
         return actions.boundary(scanner, p, after_verb)
     if n == 1:
@@ -284,9 +297,9 @@ class RuleDispatch:
     most lookups and changes no result. Memoised per word (shared by all Docs: the answer depends on the
     word only)."""
 
-    def __init__(self, g: GrammarWords) -> None:
+    def __init__(self, grammar: GrammarWords) -> None:
         self._rules = [
-            (triggers, getattr(g, first) if first else frozenset()) for _, triggers, first in RULES
+            (triggers, getattr(grammar, first) if first else frozenset()) for _, triggers, first in RULES
         ]
         # word -> its rules, one memo for punctuation tokens and one for the others (keyed by the word
         # alone: a string's hash is cached, a tuple's is not)

@@ -173,7 +173,13 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
         return False  # "Right, carry on along here": a discourse marker before an instruction
     if (q == 0 or prev == ",") and w[q] in g.discourse_right and scanner.marker_after(q):
         return False  # "Right, well, ...", "Lecture hall A, right, okay, ...": the marker was read through
-    if prev == "," and nxt in g.side_prep and q >= 2 and m[q - 2] & (DIRECTION | STRAIGHT) and turn_place(scanner, q + 2):
+    if (
+        prev == ","
+        and nxt in g.side_prep
+        and q >= 2
+        and m[q - 2] & (DIRECTION | STRAIGHT)
+        and turn_place(scanner, q + 2)
+    ):
         return True  # "first left, right at the top": an elliptical turn in a list of turns
     if in_turn_slot:
         # "go right ahead" is straight on; "turn right now", "take a right now" are turns
@@ -209,8 +215,15 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     found = scanner.at(p, STRAIGHT, "straight")
     if found is not None:
         end = found.end
-        if end == p + 1 and end < len(w) and w[end] in g.straight_away_tail and not (p > 0 and m[p - 1] & MOTION_VERB):
-            return scanner.seg("distance", p, end + 1, [], "sym.at_once"), end + 1  # "turn left straight away"
+        if (
+            end == p + 1
+            and end < len(w)
+            and w[end] in g.straight_away_tail
+            and not (p > 0 and m[p - 1] & MOTION_VERB)
+        ):
+            return scanner.seg(
+                "distance", p, end + 1, [], "sym.at_once"
+            ), end + 1  # "turn left straight away"
         return scanner.seg("straight", p, end, ["U"], "sym.straight"), end
     if m[p] & ALONG_PREP and p > 0 and m[p - 1] & MOTION_VERB and p + 1 < len(w) and w[p + 1] in g.along_goal:
         # "go down to the main gallery", "walk up to the desk": along the way to a landmark

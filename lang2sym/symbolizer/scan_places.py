@@ -63,7 +63,9 @@ def place(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     """ "at the second intersection" = U then the turn; "after the second intersection" = U U."""
     w, m = scanner.words, scanner.masks
     prep = scanner.at(p, PLACE_PREP, "place_prep")
-    to = w[p] in scanner.grammar.to_place and (after_verb or scanner.after_straight)  # "go straight to the next corner"
+    to = w[p] in scanner.grammar.to_place and (
+        after_verb or scanner.after_straight
+    )  # "go straight to the next corner"
     if prep is None and not to:
         return None
     q = prep.end if prep is not None else p + 1
@@ -163,11 +165,13 @@ def side_location(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
             return None  # "to write": a homophone of right stands for it only after "your", "the"
         end = side_tail(scanner, q + 1)
         if end > q + 1 and q == p + 1 and p > 0 and m[p - 1] & MOTION_VERB:
-            return scanner.seg("turn", p, end, [scanner.direction(q)], "sym.side_toward"), end  # "you go in right side"
+            # "you go in right side"
+            return scanner.seg("turn", p, end, [scanner.direction(q)], "sym.side_toward"), end
         if w[p] in g.to_place and after_verb and end == q + 1:
             return scanner.seg("turn", p, q + 1, [scanner.direction(q)], "sym.turn_to"), q + 1
+        # "go through the doorway on your right"; not "the room to the right of the oven" (the oven's side)
         entry = entry_start(scanner, p) if not (end < len(w) and w[end] in g.path_of) else -1
-        if entry >= 0:  # (not "the room to the right of the oven": that side is the oven's)  # "go through the doorway on your right", "take the door on the left"
+        if entry >= 0:
             return scanner.seg("turn", entry, end, [scanner.direction(q)], "sym.side_entry"), end
         return scanner.seg("skip", p, end, [], "sym.side"), end
     if m[p] & DIRECTION:
@@ -186,7 +190,12 @@ def toward_side(scanner: SentenceScanner, p: int) -> bool:
     q = p - 1
     if q >= 0 and w[q] in scanner.grammar.entry_prep:
         q -= 1
-    if q < 0 or not w[p + 1 : p + 2] or w[p + 1] in scanner.grammar.hand_tail_start or w[p] in scanner.grammar.homophone_right:
+    if (
+        q < 0
+        or not w[p + 1 : p + 2]
+        or w[p + 1] in scanner.grammar.hand_tail_start
+        or w[p] in scanner.grammar.homophone_right
+    ):
         return False  # "the left-hand side", "left hand": where something is
     return bool(m[q] & (MOTION_VERB | TURN_VERB)) or w[q] in scanner.grammar.slot_after
 

@@ -14,7 +14,7 @@ LAST: Final = -1
 
 
 def ordinal_symbols(n: int, direction: str) -> list[str]:
-    """The symbols of the ``n``-th turn ``direction``: (n-1) x U then it; "the last" (:data:`LAST`): U* then it."""
+    """The symbols of the ``n``-th turn: (n-1) x U then it; "the last" (:data:`LAST`): U* then it."""
     if n == LAST:
         return ["U*", direction]
     return ["U"] * (n - 1) + [direction]
@@ -82,7 +82,6 @@ class Segment:
             self.times,
             self.again,
         )
-
 
 
 @dataclass(frozen=True, slots=True)

@@ -61,5 +61,7 @@ def test_with_cues_every_wording_gives_the_gold_symbols_and_confidences(symboliz
         said = _said(route, plan, voice)
         for r, g in zip(said, symbolizer.pipe([r.text for r in said]), strict=True):
             if g.directions != r.symbols or g.confidences != pytest.approx(r.confidence):
-                wrong.append(f"{r.text!r}: gold {r.symbols} {r.confidence}, got {g.directions} {g.confidences}")
+                wrong.append(
+                    f"{r.text!r}: gold {r.symbols} {r.confidence}, got {g.directions} {g.confidences}"
+                )
     assert wrong == []
