@@ -16,11 +16,12 @@ from typing import Final
 
 from ..disfluency.base import RawCue, RawRepair
 from ..guidance import Cue, Guidance, Landmark, Symbol
-from ..pipeline.features import TokenFeatures, first_from, last_before
+from ..pipeline.features import TokenFeatures
 from ..rules.categories import SCOPE_DEFAULTS, Scope
 from ..rules.lexicon import BIT, NUMERIC, PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
 from .segments import Phrase
+from .token_index import TokenIndex
 
 #: What a hedge inside a phrase may stand right before to hedge only a distance or count of that phrase.
 _MEASURE: Final = BIT["number"] | BIT["distance_vague"] | BIT["approx"] | NUMERIC
@@ -206,7 +207,7 @@ class _Targets:
         self.starts = [p.first for p in ordered]
         self.reach_last = _running_max([p.last for p in ordered])
         self.reach_end = _running_max([p.end for p in ordered])
-        self.tokens = _TokenIndex(f, removed, words.clause_word)
+        self.tokens = TokenIndex(f, removed, words.clause_word)
 
     def repair(self, r: RawRepair) -> list[int]:
         """The phrase holding the repair's first word, else the phrase of its clause."""
@@ -358,67 +359,3 @@ class _Targets:
             i = self.tokens.next_unremoved[i + 1]
             return i >= n or f.norms[i] in connective or f.texts[i] in sentence_end
         return f.norms[i] in connective
-
-
-class _TokenIndex:
-    """Prefix and suffix arrays over a Doc's tokens (``removed`` ones aside), each built on first use, so
-    that every cue's look back or ahead costs O(1) however long the text is. Each has ``len(f) + 1``
-    entries, for token positions ``0..len(f)``. (Not ``functools.cached_property``: in a class compiled by
-    mypyc it computes on every access, which made assembly quadratic.)"""
-
-    def __init__(self, f: TokenFeatures, removed: set[int], clause_words: frozenset[str]):
-        self.f, self.removed, self.clause_words = f, removed, clause_words
-        self._sentence_end: list[int] | None = None
-        self._last_boundary: list[int] | None = None
-        self._last_word: list[int] | None = None
-        self._next_kept: list[int] | None = None
-        self._next_unremoved: list[int] | None = None
-
-    @property
-    def sentence_end(self) -> list[int]:
-        """[i] = the index just after the last token of token ``i``'s sentence (where the next one opens)."""
-        if self._sentence_end is None:
-            f = self.f
-            opens = first_from([start == j for j, start in enumerate(f.sent_start)])
-            self._sentence_end = [*opens[1:], len(f)]
-        return self._sentence_end
-
-    @property
-    def last_boundary(self) -> list[int]:
-        """[i] = the last kept token before ``i`` that is punctuation or a clause word, or -1."""
-        if self._last_boundary is None:
-            f, removed, clause_words = self.f, self.removed, self.clause_words
-            self._last_boundary = last_before(
-                [
-                    j not in removed and bool(mask & PUNCT or f.norms[j] in clause_words)
-                    for j, mask in enumerate(f.masks)
-                ]
-            )
-        return self._last_boundary
-
-    @property
-    def last_word(self) -> list[int]:
-        """[i] = the last kept token before ``i`` that is not punctuation, or -1."""
-        if self._last_word is None:
-            f, removed = self.f, self.removed
-            self._last_word = last_before(
-                [j not in removed and not mask & PUNCT for j, mask in enumerate(f.masks)]
-            )
-        return self._last_word
-
-    @property
-    def next_kept(self) -> list[int]:
-        """[i] = the first token from ``i`` on that is kept and not whitespace, or ``len(f)``."""
-        if self._next_kept is None:
-            f, removed = self.f, self.removed
-            self._next_kept = first_from(
-                [j not in removed and not mask & SPACE for j, mask in enumerate(f.masks)]
-            )
-        return self._next_kept
-
-    @property
-    def next_unremoved(self) -> list[int]:
-        """[i] = the first token from ``i`` on that is kept, or ``len(f)``."""
-        if self._next_unremoved is None:
-            self._next_unremoved = first_from([j not in self.removed for j in range(len(self.f))])
-        return self._next_unremoved
