@@ -296,7 +296,7 @@ class _TermSearch:
             (
                 j
                 for j in range(k - 1, first - 1, -1)
-                if words[j] == target and not self.noun_turn(j, target_class)
+                if words[j] == target and not self.noun_turn(j, target_class or "")
             ),
             None,
         )  # not the noun in "take a right turn, wait, turn around"

@@ -81,8 +81,10 @@ def place(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     if r >= len(w) or not m[r] & COUNT_NOUN:
         return None
     passed = prep is not None and prep.rule.value == "past"  # "after/past the 2nd intersection" = U U
+    if n == LAST and passed:
+        return None  # "after the last junction": past the end of nothing
     if n == LAST:  # "at the last junction": to the end
-        return (None if passed else scanner.seg("location", p, r + 1, ["U*"], "sym.at_last", value=1)), r + 1
+        return scanner.seg("location", p, r + 1, ["U*"], "sym.at_last", value=1), r + 1
     count = n if passed else n - 1
     rule = "sym.after_nth" if passed else "sym.at_nth"
     return scanner.seg("location", p, r + 1, ["U"] * count, rule, value=count), r + 1
