@@ -104,8 +104,8 @@ def test_editing_term_reach_and_its_stops_come_from_the_rule(symbolizer):
     text = "take the second left at the lift sorry right"
     assert conf(symbolizer, text) == (["U", "R"], [0.75, 0.75])
     assert conf(changed("et.sorry", max_scope=2), text) == (["U", "L"], [0.75, 0.75])
-    # "then" (a clause connective) stops the look back: the repair restarts "go straight", not "turn left"
-    text = "turn left then go straight sorry turn right"
+    # "then" (a clause connective) stops the look back: the repair replaces "straight on", not "turn left"
+    text = "turn left then straight on sorry turn right"
     assert conf(symbolizer, text) == (["L", "R"], [1.0, 0.75])
     assert conf(changed("et.sorry", terminated_by=[]), text) == (["R"], [0.75])
 
