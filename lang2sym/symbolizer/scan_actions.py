@@ -34,6 +34,7 @@ from .classes import (
     TURN_ADJECTIVE,
     TURN_AROUND,
     TURN_NOUN,
+    TURN_VERB,
     VERB_SUBJECT,
 )
 from .scan_places import Found, side_tail
@@ -153,7 +154,11 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     prev = w[q - 1] if has_prev else ""
     if w[q] in g.homophone_right:
         # "turn write", "take a write", "and then rite"; not "write it down"
-        slot = in_turn_slot or (prev in g.slot_after and not (has_next and m[q + 1] & DETERMINER))
+        # right after the turn verb or its article, not a verb a few words back ("do we have to write")
+        verb_before = has_prev and (bool(m[q - 1] & TURN_VERB) or prev in g.article)
+        slot = (in_turn_slot and verb_before) or (
+            prev in g.slot_after and not (has_next and m[q + 1] & DETERMINER)
+        )
         return slot and nxt not in g.right_adverb_after_turn and nxt not in g.leave_object
     if w[q] in g.leave_form:
         # "you left the lift", "once you've left the lift", "Dad left his bike": the verb leave
