@@ -38,6 +38,7 @@ class GuidanceBuilder:
         self.lexicon = lexicon
         self.config = config
         self.parser = DirectionParser(lexicon)
+        self._slot_only = lexicon.words("homophone_right")  # directions only in a turn slot
         self.assembler = Assembler(config, lexicon)
         self.cue_spans, self.phrase_spans = cue_spans, phrase_spans
         self._hashes: dict[int, tuple] = {}  # id(string store) -> (the store, {label: hash})
@@ -62,6 +63,7 @@ class GuidanceBuilder:
             for r in repairs
             for i in range(*r.reparandum)
             if (f.masks[i] | f.heads[i]) & _DIRECTION
+            and f.norms[i] not in self._slot_only  # a repeated "to write" leaves no direction to inherit
             and (found := self.lexicon.match(f.norms, i, "direction")) is not None
         ]
         parsed = self.parser.parse(f, sentences(f, skip), hints)
