@@ -22,6 +22,7 @@ class HesitationDetector:
     def __init__(self, lexicon: Lexicon, config: TrustConfig):
         self.lexicon = lexicon
         self.config = config
+        self._acronyms = lexicon.words("filler_acronym")
 
     def __call__(self, doc: Doc) -> Doc:
         f = features(doc, self.lexicon)
@@ -53,6 +54,13 @@ class HesitationDetector:
                         continue
                 markup.append(RawCue("markup", span.start, span.end, rule.id))
 
+    def _acronym(self, f: TokenFeatures, i: int) -> bool:
+        """Whether token ``i`` is a filler spelling written in capitals that is an acronym ("the ER": a
+        place). A capitalised "Um" inside a sentence stays a filler (transcripts capitalise after speaker
+        tags: "R Um no"), and so does "UMMM"."""
+        text = f.texts[i]
+        return len(text) > 1 and text.isupper() and f.norms[i] in self._acronyms
+
     def _fillers(self, f: TokenFeatures, hesitations: list[RawCue], taken: set[int]) -> None:
         words, masks, heads = f.norms, f.masks, f.heads
         for i in range(len(words)):
@@ -62,7 +70,7 @@ class HesitationDetector:
             if found is None:
                 continue
             nxt = words[i + 1] if i + 1 < len(words) else ""
-            if nxt in found.rule.not_before or _hyphenated(f, i):
+            if nxt in found.rule.not_before or _hyphenated(f, i) or self._acronym(f, i):
                 continue
             hesitations.append(RawCue("filler", i, i + 1, found.rule.id))
 

@@ -32,6 +32,11 @@ _SUBSTITUTABLE: Final = frozenset({"name", "number"})
 _ROUTE_CLASSES: Final = frozenset({"direction", "ordinal"})
 # Words whose presence before "actually" shows an action phrase was said.
 _ACTION_CATEGORIES: Final = ("direction", "straight", "turn_around", "end", "ordinal")
+_MOTION_CATEGORIES: Final = (
+    *_ACTION_CATEGORIES,
+    "motion_verb",
+    "count_noun",
+)  # "through three, actually, two junctions"
 
 
 def editing_term_repairs(ctx: RepairContext, word_ids: list[int]) -> list[RawRepair]:
@@ -152,11 +157,32 @@ class _TermSearch:
             after = word_ids[found.end] if found.end < len(word_ids) else len(ctx.words)
             filler = any(i in ctx.fillers for i in range(word_ids[found.end - 1] + 1, after))
             after_marker = self.lexicon.is_word(nxt, "discourse_marker") and self.restarts(found.end + 1)
-            return filler or after_marker or self.restarts(found.end)
+            return filler or after_marker or self.restarts(found.end) or self.hedged_alternative(found.end)
         if rule.requires == "phrase_before":
+            # "actually" repairs only an action phrase before it, and only with one after it that replaces it
+            # ("turn left, actually it is easy" repairs nothing)
             first = ctx.window_floor(word_ids, k, scope=rule.scope or TERM_SCOPE)
-            return any(self.lexicon.match(words, j, _ACTION_CATEGORIES) for j in range(first, k))
+            before = any(self.lexicon.match(words, j, _MOTION_CATEGORIES) for j in range(first, k))
+            return before and found.end < len(words) and self.gives_direction(found.end, motion=True)
         return True
+
+    def hedged_alternative(self, i: int) -> bool:
+        """Whether an alternative route word and then a hedge follow "or" in its sentence: "turn left, or
+        right, I'm not sure" gives the second in place of the first (spec 2026-12-22)."""
+        words, word_ids, ctx = self.words, self.word_ids, self.ctx
+        route = False
+        for j in range(i, min(i + 4, len(words))):
+            if ctx.new_sentence(word_ids, j) and j > i:
+                return False
+            hedge = self.lexicon.match(words, j, "uncertainty")
+            if hedge is not None:  # a hedge that ends the clause: not "I think left", "probably either works"
+                e = hedge.end
+                ends = e >= len(words) or ctx.new_sentence(word_ids, e) or words[e] in ctx.lists.clause_word
+                return route and (ends or self.lexicon.is_word(words[e], "scope_end"))
+            if words[j] in ctx.lists.clause_word:
+                return False
+            route = route or ctx.word_class(words[j], word_ids[j]) in _ROUTE_CLASSES
+        return False
 
     def preposition_after_mean(self, end: int) -> bool:
         """Whether the term ends in the verb "mean" and a "to" opening a place or a direction follows: "mean"
@@ -229,13 +255,15 @@ class _TermSearch:
         nxt = words[onset + 1] if onset + 1 < len(words) else ""
         return word_class(words[onset]) == "prep" and word_class(nxt) == "wh"
 
-    def gives_direction(self, onset: int) -> bool:
-        """Whether the sentence from word ``onset`` on has a word of an action phrase (a turn...)."""
+    def gives_direction(self, onset: int, motion: bool = False) -> bool:
+        """Whether the sentence from word ``onset`` on has a word of an action phrase (a turn...; with
+        ``motion``, a motion verb too: "actually, walk down the corridor")."""
         words, word_ids, sent_start = self.words, self.word_ids, self.ctx.sent_start
         sent = sent_start[word_ids[onset]]
+        categories = _MOTION_CATEGORIES if motion else _ACTION_CATEGORIES
         j = onset
         while j < len(words) and sent_start[word_ids[j]] == sent:
-            if self.lexicon.match(words, j, _ACTION_CATEGORIES) is not None:
+            if self.lexicon.match(words, j, categories) is not None:
                 return True
             j += 1
         return False
@@ -263,11 +291,18 @@ class _TermSearch:
         # 1. a rough copy (the same word), else 2. a word of the same class. Directions and ordinals take
         # whichever is nearer the term: "the second right, my bad, left" replaces "right", not everything
         # back to an earlier "left"; elsewhere the copy is the better sign ("the words X, no no, the words").
-        copy = next((j for j in range(k - 1, first - 1, -1) if words[j] == target), None)
+        copy = next(
+            (
+                j
+                for j in range(k - 1, first - 1, -1)
+                if words[j] == target and not self.noun_turn(j, target_class or "")
+            ),
+            None,
+        )  # not the noun in "take a right turn, wait, turn around"
         same = None
         if target_class:
             same = next((j for j in range(k - 1, first - 1, -1) if self.same_class(j, target_class)), None)
-        nearer_wins = target_class in _ROUTE_CLASSES
+        nearer_wins = target_class in _ROUTE_CLASSES or target_class == "motion"
         if copy is not None and (same is None or not nearer_wins or copy >= same):
             return self.with_preposition(copy, first, restart)
         if same is not None:
@@ -277,6 +312,13 @@ class _TermSearch:
             return self.with_preposition(j, first, restart)
         if restart:
             return first  # 3. the whole question is begun again: "Sophocles demonstrated or uh why does..."
+        if target_class == "motion":
+            # a new action phrase replaces the whole one before the term, back to its clause's start: "and
+            # then first left, umm actually, go as far as you can"
+            j = k
+            while j - 1 >= first and words[j - 1] not in ctx.lists.clause_word:
+                j -= 1
+            return j if j < k else None
         return self.content_run_start(k, onset, first)
 
     def content_run_start(self, k: int, onset: int, first: int) -> int | None:
@@ -308,12 +350,16 @@ class _TermSearch:
         words = self.words
         if self.ctx.word_class(words[j], self.word_ids[j]) != target_class:
             return False
-        # "make a left turn, scratch that, walk", "the first turn on the left, sorry, go right": after an
-        # article, a direction or an ordinal, "turn" is a noun, not the verb a repair restarts
-        if target_class != "motion" or j == 0:
-            return True
-        prev = words[j - 1]
-        return not (prev in ("a", "an", "the", "left", "right") or self.ctx.word_class(prev) == "ordinal")
+        return not self.noun_turn(j, target_class)
+
+    def noun_turn(self, j: int, target_class: str) -> bool:
+        """Whether the motion word at ``j`` is a noun: after an article, a direction or an ordinal of its
+        sentence ("make a left turn, scratch that, walk", "the first turn on the left, sorry, go right"),
+        not the verb a repair restarts ("Hang" after "...right." opens a sentence: a verb)."""
+        if target_class != "motion" or j == 0 or self.ctx.new_sentence(self.word_ids, j):
+            return False
+        prev = self.words[j - 1]
+        return prev in ("a", "an", "the", "left", "right") or self.ctx.word_class(prev) == "ordinal"
 
     def with_preposition(self, j: int, first: int, restart: bool) -> int:
         """A restarted question's wh-word takes along the preposition that opens the sentence: "In what

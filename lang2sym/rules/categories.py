@@ -74,6 +74,7 @@ CUE_CATEGORIES: Final[dict[str, Category]] = {
     "filler": Category(
         "a filled pause (uh, um): hesitation", scope=Scope("forward", 1), directions=("forward",)
     ),
+    "filler_acronym": _word("filler spellings that are acronyms when written in capitals (ER)"),
     "editing_term": Category(
         "a word that announces a repair (I mean, sorry, no)",
         scope=Scope("backward", 8, ("clause_connective",)),
@@ -206,6 +207,28 @@ LEXICON_CATEGORIES: Final[dict[str, Category]] = {
     "negation_or": _word(
         "'or', 'nor': a negation drops the actions these join ('don't take the first left or the second')"
     ),
+    "number_homophone": Category(
+        "a recogniser's number (too, for): a count only before a count noun; value N"
+    ),
+    "leave_object": _word("'left' before these is the verb leave ('Dad left his bike')"),
+    "discourse_right": _word("a sentence-initial 'Right,' before an instruction is a discourse marker"),
+    "turn_place_noun": _word("', right at the top': a turn before 'at the' + these after a comma"),
+    "perfect_aux": _word("a verb after these tells what was done ('you've walked straight past it')"),
+    "slot_after": _word("after these a homophone of right stands where a direction does ('then rite')"),
+    "homophone_right": _word("a recogniser's 'right' (write, rite): the direction only in a turn slot"),
+    "straight_away_tail": _word("'straight' + these means at once ('turn left straight away'): no U"),
+    "count_hedge": _word("a hedge or filler a count reads through ('past like two corners')"),
+    "skip_prep": _word("count prepositions of skipping ('skip two turns'): an ordinal after them decides"),
+    "entry_prep": _word("into, through: motion into a side location is a turn toward it"),
+    "entry_verb": _word("take, enter: 'take the door on the left' is a turn toward it"),
+    "entry_stop": _word("words between an entry and a side location that make it describe something else"),
+    "next_ordinal": _word("'next': after a negated turn 'the next one' counts from it"),
+    "negation_complement": _word("after 'not' these show it negates no direction ('not too far')"),
+    "trailing_hedge_lead": _word(
+        "what may follow a trailing hedge clause ('I'm not sure though'), which then hedges its sentence's "
+        "last phrase"
+    ),
+    "turn_around_joiner": _word("what may join turn-around phrases that are one D (a comma, 'and')"),
     "clause_word": _word(
         "words that start a clause: a repair's rough copy holds none, and a repair's phrase is sought "
         "within them"

@@ -12,14 +12,20 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
+from typing import Final
 
 from ..disfluency.base import RawCue, RawRepair
 from ..guidance import Cue, Guidance, Landmark, Symbol
-from ..pipeline.features import TokenFeatures, first_from, last_before
+from ..pipeline.features import TokenFeatures
 from ..rules.categories import Scope, default_scope
-from ..rules.lexicon import PUNCT, SPACE, Lexicon
+from ..rules.lexicon import NUMERIC, PUNCT, SPACE, Lexicon
 from ..trust import CUE_CATEGORY, TrustConfig, tau_h
+from .classes import APPROX, DISTANCE_VAGUE, NUMBER
 from .segments import Phrase
+from .token_index import TokenIndex
+
+#: What a hedge inside a phrase may stand right before to hedge only a distance or count of that phrase.
+_MEASURE: Final = NUMBER | DISTANCE_VAGUE | APPROX | NUMERIC
 
 
 class _PendingCue:
@@ -166,6 +172,7 @@ class _ClauseWords:
         self.clause_word = lexicon.words("clause_word")
         self.connective = lexicon.words("connective")
         self.sentence_end = lexicon.words("sentence_end")
+        self.trailing_hedge_lead = lexicon.words("trailing_hedge_lead")
 
 
 def _offsets(phrases: list[Phrase]) -> list[range]:
@@ -201,7 +208,7 @@ class _Targets:
         self.starts = [p.first for p in ordered]
         self.reach_last = _running_max([p.last for p in ordered])
         self.reach_end = _running_max([p.end for p in ordered])
-        self.tokens = _TokenIndex(f, removed, words.clause_word)
+        self.tokens = TokenIndex(f, removed, words.clause_word)
 
     def repair(self, r: RawRepair) -> list[int]:
         """The phrase holding the repair's first word, else the phrase of its clause."""
@@ -259,8 +266,55 @@ class _Targets:
             return [] if before is None else self._back_from(before, cue.start, scope.max_scope or 1)
         if before is not None and scope.direction == "bidirectional" and self._boundary_follows(cue.end):
             return [self.by_position[before]]
+        measured = self._measure_holding(cue)
+        if measured is not None:  # "for maybe fifty metres", "past maybe two corners": that phrase only
+            return [measured]
         found = self._forward(cue, scope_ends)
+        if not found and scope.direction == "bidirectional" and self._closes_clause(cue.end):
+            trailing = self._trailing_clause_of(cue.start)
+            if trailing is not None:  # "head right, but I'm not certain"
+                return [trailing]
         return found if scope.max_scope is None else found[: scope.max_scope]
+
+    def _measure_holding(self, cue: RawCue) -> int | None:
+        """The phrase that holds the cue inside a distance or count of its own (the cue right before a
+        number or a vague distance), else None."""
+        j = bisect_left(self.starts, cue.start) - 1
+        if j < 0 or self.phrases[self.by_position[j]].end < cue.end:
+            return None
+        i = self.tokens.next_kept[cue.end]
+        if i >= len(self.features) or not (self.features.masks[i] | self.features.heads[i]) & _MEASURE:
+            return None
+        return self.by_position[j]
+
+    def _closes_clause(self, end: int) -> bool:
+        """Whether the hedge ending at token ``end`` is a clause of its own: the text, its sentence, a comma
+        or a "though" follows ("it's a left, I'm not sure though, I normally use A"), not a clause it would
+        hedge ("maybe classroom two is there")."""
+        f = self.features
+        i = self.tokens.next_kept[end]
+        return (
+            i >= len(f)
+            or f.sent_start[i] == i
+            or bool(f.masks[i] & PUNCT)
+            or f.norms[i] in self.words.trailing_hedge_lead
+        )
+
+    def _trailing_clause_of(self, start: int) -> int | None:
+        """The last phrase of the sentence before a hedge at ``start`` (that closes its clause and has no
+        phrase after it in its sentence), when only a comma, "but" and the like stand between (a trailing
+        hedge clause: "bear left, I'm not sure though"), else None."""
+        f, opens, lead = self.features, self.features.sent_start[start], self.words.trailing_hedge_lead
+        j = bisect_left(self.starts, start) - 1
+        if j < 0 or self.starts[j] < opens:
+            return None
+        # only a comma, "but" and the like between: not "go straight, the escalators are down there I think"
+        for i in range(start - 1, self.phrases[self.by_position[j]].end, -1):
+            if start - i > 8 or not (
+                i in self.tokens.removed or f.masks[i] & (PUNCT | SPACE) or f.norms[i] in lead
+            ):
+                return None
+        return self.by_position[j]
 
     def _back_from(self, j: int, start: int, count: int) -> list[int]:
         """The phrase at position ``j`` and the ``count - 1`` before it in the sentence of token ``start``."""
@@ -306,67 +360,3 @@ class _Targets:
             i = self.tokens.next_unremoved[i + 1]
             return i >= n or f.norms[i] in connective or f.texts[i] in sentence_end
         return f.norms[i] in connective
-
-
-class _TokenIndex:
-    """Prefix and suffix arrays over a Doc's tokens (``removed`` ones aside), each built on first use, so
-    that every cue's look back or ahead costs O(1) however long the text is. Each has ``len(f) + 1``
-    entries, for token positions ``0..len(f)``. (Not ``functools.cached_property``: in a class compiled by
-    mypyc it computes on every access, which made assembly quadratic.)"""
-
-    def __init__(self, f: TokenFeatures, removed: set[int], clause_words: frozenset[str]):
-        self.features, self.removed, self.clause_words = f, removed, clause_words
-        self._sentence_end: list[int] | None = None
-        self._last_boundary: list[int] | None = None
-        self._last_word: list[int] | None = None
-        self._next_kept: list[int] | None = None
-        self._next_unremoved: list[int] | None = None
-
-    @property
-    def sentence_end(self) -> list[int]:
-        """[i] = the index just after the last token of token ``i``'s sentence (where the next one opens)."""
-        if self._sentence_end is None:
-            f = self.features
-            opens = first_from([start == j for j, start in enumerate(f.sent_start)])
-            self._sentence_end = [*opens[1:], len(f)]
-        return self._sentence_end
-
-    @property
-    def last_boundary(self) -> list[int]:
-        """[i] = the last kept token before ``i`` that is punctuation or a clause word, or -1."""
-        if self._last_boundary is None:
-            f, removed, clause_words = self.features, self.removed, self.clause_words
-            self._last_boundary = last_before(
-                [
-                    j not in removed and bool(mask & PUNCT or f.norms[j] in clause_words)
-                    for j, mask in enumerate(f.masks)
-                ]
-            )
-        return self._last_boundary
-
-    @property
-    def last_word(self) -> list[int]:
-        """[i] = the last kept token before ``i`` that is not punctuation, or -1."""
-        if self._last_word is None:
-            f, removed = self.features, self.removed
-            self._last_word = last_before(
-                [j not in removed and not mask & PUNCT for j, mask in enumerate(f.masks)]
-            )
-        return self._last_word
-
-    @property
-    def next_kept(self) -> list[int]:
-        """[i] = the first token from ``i`` on that is kept and not whitespace, or ``len(f)``."""
-        if self._next_kept is None:
-            f, removed = self.features, self.removed
-            self._next_kept = first_from(
-                [j not in removed and not mask & SPACE for j, mask in enumerate(f.masks)]
-            )
-        return self._next_kept
-
-    @property
-    def next_unremoved(self) -> list[int]:
-        """[i] = the first token from ``i`` on that is kept, or ``len(f)``."""
-        if self._next_unremoved is None:
-            self._next_unremoved = first_from([j not in self.removed for j in range(len(self.features))])
-        return self._next_unremoved

@@ -44,6 +44,7 @@ SCOPE_END: Final = BIT["scope_end"]
 DISCOURSE_MARKER: Final = BIT["discourse_marker"]
 MISHEARD_DETERMINER: Final = BIT["misheard_determiner"]
 SIDE_TAIL: Final = BIT["side_tail"]
+NUMBER_HOMOPHONE: Final = BIT["number_homophone"]
 # the detectors'
 FILLER: Final = BIT["filler"]
 EDITING_TERM: Final = BIT["editing_term"]
@@ -90,3 +91,21 @@ class GrammarWords:
         self.not_landmark_head = words("not_landmark_head")
         self.landmark_end = words("landmark_end")
         self.negation_or = words("negation_or")
+        self.homophone_right = words("homophone_right")
+        self.straight_away_tail = words("straight_away_tail")
+        self.count_hedge = words("count_hedge")
+        self.skip_prep = words("skip_prep")
+        self.entry_prep = words("entry_prep")
+        self.entry_verb = words("entry_verb")
+        self.entry_stop = words("entry_stop")
+        self.next_ordinal = words("next_ordinal")
+        self.negation_complement = words("negation_complement")
+        self.turn_around_joiner = words("turn_around_joiner")
+        self.leave_object = words("leave_object")
+        self.discourse_right = words("discourse_right")
+        self.slot_after = words("slot_after")
+        self.pause_punct = words(
+            "pause_punct"
+        )  # a filler's commas inside a count: "past, um, three junctions"
+        self.turn_place_noun = words("turn_place_noun")
+        self.perfect_aux = words("perfect_aux")

@@ -16,7 +16,7 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right, insort
 from collections.abc import Sequence
 
-from .segments import STRAIGHT_KINDS, Segment
+from .segments import STRAIGHT_KINDS, Segment, ordinal_symbols
 
 
 def clauses(segments: list[Segment]) -> list[list[int]]:
@@ -31,10 +31,17 @@ def clauses(segments: list[Segment]) -> list[list[int]]:
 
 
 def negate(
-    segments: list[Segment], hints: list, idx: Sequence[int], words: Sequence[str], ors: frozenset[str]
+    segments: list[Segment],
+    hints: list,
+    idx: Sequence[int],
+    words: Sequence[str],
+    ors: frozenset[str],
+    complements: frozenset[str] = frozenset(),
 ) -> list[Segment]:
-    """A negation drops the next action of its clause, and the ones joined to it by "or"/"nor" (``ors``).
-    The turns it drops go into ``hints`` (sorted (token, direction) pairs); ``idx``/``words``: the sentence's
+    """A negation drops the next action of its clause, and the ones joined to it by "or"/"nor" (``ors``),
+    unless a word of ``complements`` follows it ("not too far": it negates no direction). The turns it drops
+    go into ``hints`` (sorted (token, direction) pairs); a dropped turn keeps, as its value, the gateway it
+    stood for ("this right" = 1), from which "the next one" counts. ``idx``/``words``: the sentence's
     tokens."""
     out = list(segments)
     joins: list[int] | None = None  # token indices of "or"/"nor" in this sentence, built when needed
@@ -45,6 +52,9 @@ def negate(
         for pos, n in enumerate(clause):
             if out[n].kind != "negation":
                 continue
+            after = bisect_right(idx, out[n].last)
+            if after < len(words) and words[after] in complements:
+                continue  # "it's not too far go straight": nothing negated
             negated: Segment | None = None
             q = max(pos + 1, resume)
             while q < len(clause):
@@ -60,21 +70,31 @@ def negate(
                 turns = [s for s in out[m].symbols if s in ("L", "R")]
                 if turns:
                     insort(hints, (out[m].last, turns[-1]))
-                negated = out[m] = out[m].replaced(kind="negated", symbols=[])
+                gateway = 0 if "U*" in out[m].symbols else out[m].symbols.count("U") + 1
+                negated = out[m] = out[m].replaced(kind="negated", symbols=[], value=gateway)
                 q += 1
             resume = q
     return out
 
 
 def inherit_bare_ordinals(segments: list[Segment], hints: list) -> list[Segment]:
-    """ "the second one" takes the direction of the last negated or repaired-away turn before it."""
+    """ "the second one" takes the direction of the last negated or repaired-away turn before it; "the next
+    one" (value 0) right after a negated turn of its sentence counts from it ("not this right but the next
+    one" = U R)."""
     out = []
+    negated_at = 0  # the gateway of the last negated turn of the sentence, 0 if none
     for s in segments:
+        if s.kind == "negated" and s.value > 0:
+            negated_at = s.value
         if s.kind == "bare_ordinal":
             before = bisect_left(hints, (s.first,))  # hints are sorted: those before token s.first
             if before:
                 direction = hints[before - 1][1]
-                s = s.replaced(kind="ordinal_turn", symbols=["U"] * (s.value - 1) + [direction])
+                if s.value == 0:
+                    symbols = ["U"] * negated_at + [direction]
+                else:
+                    symbols = ordinal_symbols(s.value, direction)
+                s = s.replaced(kind="ordinal_turn", symbols=symbols)
         out.append(s)
     return out
 
@@ -143,7 +163,7 @@ def _merge_pair(a: Segment, b: Segment) -> Segment | None:
         return keep.replaced(first=first, last=last)
     if a.kind == "straight" and b.kind == "location" and b.symbols != ["U*"]:
         return b.replaced(first=first, last=last)  # "go straight to the second intersection"
-    if a.kind in ("turn", "ordinal_turn") and b.kind == "location":
+    if a.kind in ("turn", "ordinal_turn") and b.kind == "location" and "U*" not in a.symbols:
         # "turn left at the end" / "turn left at the second intersection": the place comes first
         return a.replaced(
             kind="located_turn", symbols=b.symbols + a.symbols, rule=b.rule, first=first, last=last
@@ -191,6 +211,10 @@ def reorder(segments: list[Segment]) -> list[Segment]:
             if len(actions) >= 2:  # "before you turn right you must go straight": one clause
                 cut = actions[0] + 1
                 order[c] = clause[cut:] + clause[:cut]
+            elif not actions and len(later := [d for d in range(c + 1, len(parts)) if parts[d]][:2]) == 2:
+                # "before you, um, turn left, go straight": a filler's commas cut the clause in two
+                x, y = later
+                order[c], order[x], order[y] = order[y], order[c], order[x]
             elif c + 1 < len(parts):
                 order[c], order[c + 1] = order[c + 1], order[c]
             break
@@ -202,11 +226,16 @@ def reorder(segments: list[Segment]) -> list[Segment]:
             elif (
                 k == _first_content(segments, clause)
                 and c > 0
-                and any(segments[n].symbols for n in order[c - 1])
+                and _attached(segments, clause[0])
                 and sum(1 for n in clause if segments[n].symbols) == 1
-            ):  # "turn right, after you go straight"; not "then after you walk ahead bear left"
-                order[c - 1], order[c] = order[c], order[c - 1]
-                break
+            ):  # "turn right, after you go straight"; not "then after you walk ahead bear left", nor "walk
+                # ahead and after you turn left" (no main clause after it: "after" means afterwards)
+                pc = c - 1
+                while pc > 0 and not parts[pc]:
+                    pc -= 1  # "turning left, but only after you've walked": past the comma's empty clause
+                if any(segments[n].symbols for n in order[pc]):
+                    order[pc], order[c] = order[c], order[pc]
+                    break
     return [segments[n] for clause in order for n in clause]
 
 
@@ -215,6 +244,18 @@ def _first_content(segments: list[Segment], clause: list[int]) -> int:
         if segments[n].kind != "skip":
             return pos
     return -1
+
+
+def _attached(segments: list[Segment], n: int) -> bool:
+    """Whether the clause starting at segment ``n`` hangs on the one before it: only a comma, or a comma and
+    "but", between ("turn right, after you go straight", "turning left, but only after you've walked"); an
+    "and" or "then" joins a new step ("walk ahead and after you turn left": "after" means afterwards)."""
+    k = n - 1
+    words = []
+    while k >= 0 and segments[k].kind == "boundary":
+        words.append(segments[k].rule)
+        k -= 1
+    return bool(words) and words[-1] == "," and all(w in (",", "but") for w in words)
 
 
 def _is_comma(s: Segment) -> bool:

@@ -10,6 +10,7 @@ masks and heads, ``idx``: their Doc token indices), so nothing of one text stays
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from collections.abc import Callable
 from typing import Final
 
@@ -19,6 +20,7 @@ from . import scan_actions as actions
 from . import scan_places as places
 from .classes import (
     AFTER,
+    AGAIN,
     ALONG_PREP,
     BEFORE,
     BOUNDARY,
@@ -26,12 +28,15 @@ from .classes import (
     COUNT_NOUN,
     DETERMINER,
     DIRECTION,
+    DISCOURSE_MARKER,
+    END,
     LANDMARK_PREP,
     MOTION_VERB,
     NEGATION,
     PATH_NOUN,
     PLACE_PREP,
     TURN_ADJECTIVE,
+    TURN_AROUND,
     TURN_VERB,
     GrammarWords,
 )
@@ -49,13 +54,25 @@ _ENDS_NOUN_PHRASE: Final = (
     | AFTER
     | COPULA
     | ALONG_PREP
+    | AGAIN
 )
 
 
 class SentenceScanner:
     """Reads one sentence into :class:`Segment` s."""
 
-    __slots__ = ("lex", "grammar", "idx", "words", "masks", "heads", "after_straight", "kinds", "_dispatch")
+    __slots__ = (
+        "lex",
+        "grammar",
+        "idx",
+        "words",
+        "masks",
+        "heads",
+        "doc_masks",
+        "after_straight",
+        "kinds",
+        "_dispatch",
+    )
 
     def __init__(
         self,
@@ -74,6 +91,7 @@ class SentenceScanner:
         self.words: list[str] = norms if whole else [norms[i] for i in idx]
         self.masks: list[int] = masks if whole else pick(masks, idx)
         self.heads: list[int] = heads if whole else pick(heads, idx)
+        self.doc_masks = masks  # every token's, the ones read through too
         self.after_straight = False
         self.kinds: set[str] = set()  # the kinds of the segments made: which sentence passes have work
         self._dispatch = dispatch
@@ -105,11 +123,16 @@ class SentenceScanner:
             kind = seg.kind
             if kind not in ("boundary", "skip") and verb_at is not None and seg.symbols:
                 seg.first = idx[verb_at]
+                if self.tells_what_was_done(verb_at):
+                    seg = seg.replaced(kind="described", symbols=[])  # "you've walked straight past it"
+                    kind = "described"
             if kind == "boundary" or seg.symbols or kind in ("negation", "before", "after"):
                 verb_at = None
             if kind in ("distance", "tail"):
                 if segments and segments[-1].symbols:  # "go straight about fifty metres": part of that phrase
                     segments[-1].tail = seg.last
+                    if seg.rule == "sym.again":
+                        segments[-1].again = True
             elif kind != "skip":
                 segments.append(seg)
                 self.kinds.add(kind)
@@ -156,6 +179,30 @@ class SentenceScanner:
             bool(mask & _VERB) or self.lex.match(self.words, p, ("turn_verb", "motion_verb")) is not None
         )
 
+    def tells_what_was_done(self, v: int) -> bool:
+        """Whether the verb at word ``v`` is in the perfect ("you've walked straight past it", "you've gone
+        too far"): what the listener has done, no instruction, unless an "after"/"once"/"when" opens its
+        clause ("once you've turned left at the bottom, keep going")."""
+        if v == 0 or not (self.words[v - 1] in self.grammar.perfect_aux or actions.ends_subject(self, v)):
+            return False  # ("you've" is a two-word subject: the tokenizer splits a lone "'ve")
+        q = v - 1
+        while q >= 0 and v - q <= 6 and not self.is_boundary(q):
+            if (self.masks[q] | self.heads[q]) & (AFTER | BEFORE):
+                return False
+            q -= 1
+        return True
+
+    def marker_after(self, p: int) -> bool:
+        """Whether a discourse marker read through (with its commas) stands right after word ``p``."""
+        if p + 1 >= len(self.idx):
+            return False
+        return any(self.doc_masks[i] & DISCOURSE_MARKER for i in range(self.idx[p] + 1, self.idx[p + 1]))
+
+    def is_verb_token(self, token: int) -> bool:
+        """:meth:`is_verb` of the word that is Doc token ``token`` (False if it is not in the sentence)."""
+        p = bisect_left(self.idx, token)
+        return p < len(self.idx) and self.idx[p] == token and self.is_verb(p)
+
     def is_filler_word(self, p: int) -> bool:
         """Whether word ``p`` may stand between a verb and its action ("take the sharp left")."""
         return self.words[p] in self.grammar.verb_gap_word or bool(self.masks[p] & TURN_ADJECTIVE)
@@ -186,11 +233,14 @@ class SentenceScanner:
         return start, q
 
     def ends_noun_phrase(self, q: int) -> bool:
-        return (
-            self.is_boundary(q)
-            or bool(self.masks[q] & _ENDS_NOUN_PHRASE)
-            or self.words[q] in self.grammar.landmark_end
-        )
+        grammar = self.grammar
+        if self.is_boundary(q) or self.masks[q] & _ENDS_NOUN_PHRASE or self.words[q] in grammar.landmark_end:
+            return True
+        # an action starts: "you need to double back", "through the gowning room all the way"
+        h = self.heads[q]
+        if h & TURN_AROUND and self.lex.match(self.words, q, "turn_around") is not None:
+            return True
+        return bool(h & END) and self.lex.match(self.words, q, "end") is not None
 
 
 #: A scanning rule: (scanner, position, a verb shortly before?) -> (segment, next position) or None.

@@ -34,10 +34,11 @@ from .classes import (
     TURN_ADJECTIVE,
     TURN_AROUND,
     TURN_NOUN,
+    TURN_VERB,
     VERB_SUBJECT,
 )
 from .scan_places import Found, side_tail
-from .segments import Segment
+from .segments import Segment, ordinal_symbols
 
 if TYPE_CHECKING:
     from .scan import SentenceScanner
@@ -93,10 +94,12 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
             end = side_tail(scanner, end)
         while end < len(w) and w[end] in g.ordinal_turn_tail:
             end += 1
-        return scanner.seg("ordinal_turn", p, end, ["U"] * (n - 1) + [direction], "sym.ordinal"), end
+        return scanner.seg("ordinal_turn", p, end, ordinal_symbols(n, direction), "sym.ordinal", value=n), end
     # "the second turn on the left", "the third corridor to the right", "the second on the left"
     s = r
     while s < len(w) and s < r + 2 and m[s] & TURN_NOUN:
+        if s > r and w[s] in g.turn_word and s + 1 < len(w) and m[s + 1] & DIRECTION:
+            break  # "to the next corner turn write": the verb turn
         s += 1
     if s < len(w) and w[s] in g.ordinal_side_prep:
         t = s + 1
@@ -105,8 +108,8 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         if t < len(w) and m[t] & DIRECTION:
             direction = scanner.direction(t)
             end = side_tail(scanner, t + 1)
-            symbols = ["U"] * (n - 1) + [direction]
-            return scanner.seg("ordinal_turn", p, end, symbols, "sym.ordinal_turn_on"), end
+            symbols = ordinal_symbols(n, direction)
+            return scanner.seg("ordinal_turn", p, end, symbols, "sym.ordinal_turn_on", value=n), end
         return None
     if s < len(w) and m[s] & SIDE_NOUN and w[s] not in g.one:
         return None
@@ -114,8 +117,10 @@ def ordinal_turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
         return None
     if m[q] & BOUNDARY and not (q > p or s > r):
         return None  # "next, turn left" is a connective, not an ordinal
-    # "the second one": the direction comes from a negated or repaired phrase, if any
-    return scanner.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=n), max(s, r)
+    # "the second one": the direction comes from a negated or repaired phrase, if any; "the next one" after a
+    # negated turn counts from it (value 0)
+    value = 0 if w[q] in g.next_ordinal else n
+    return scanner.seg("bare_ordinal", p, max(s, r), [], "sym.ordinal_inherited", value=value), max(s, r)
 
 
 def turn(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
@@ -147,8 +152,20 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     has_next, has_prev = q + 1 < len(w), q > 0
     nxt = w[q + 1] if has_next else ""
     prev = w[q - 1] if has_prev else ""
+    if w[q] in g.homophone_right:
+        # "turn write", "take a write", "and then rite"; not "write it down"
+        # right after the turn verb or its article, not a verb a few words back ("do we have to write")
+        verb_before = has_prev and (bool(m[q - 1] & TURN_VERB) or prev in g.article)
+        slot = (in_turn_slot and verb_before) or (
+            prev in g.slot_after and not (has_next and m[q + 1] & DETERMINER)
+        )
+        return slot and nxt not in g.right_adverb_after_turn and nxt not in g.leave_object
     if w[q] in g.leave_form:
-        return not (has_prev and m[q - 1] & VERB_SUBJECT and not in_turn_slot)
+        # "you left the lift", "once you've left the lift", "Dad left his bike": the verb leave
+        subject = has_prev and (m[q - 1] & VERB_SUBJECT or ends_subject(scanner, q))
+        if nxt in g.leave_object and not in_turn_slot and prev not in g.slot_after:
+            return False  # but "and then left, it's the last door" is a turn
+        return not (subject and not in_turn_slot)
     if nxt in g.turn_word:
         return True  # "then is right turn", "it's a left turn"
     if has_next and m[q + 1] & RIGHT_ADJECTIVE_NEXT:
@@ -157,6 +174,18 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
         return False  # "it's right after the lift", "that's right"
     if q == 0 and nxt == "," and opens_talk(scanner, q + 2):
         return False  # "Right, so you go straight...": a discourse marker
+    if q == 0 and nxt == "," and w[q] in g.discourse_right and q + 2 < len(w) and scanner.is_verb(q + 2):
+        return False  # "Right, carry on along here": a discourse marker before an instruction
+    if (q == 0 or prev == ",") and w[q] in g.discourse_right and scanner.marker_after(q):
+        return False  # "Right, well, ...", "Lecture hall A, right, okay, ...": the marker was read through
+    if (
+        prev == ","
+        and nxt in g.side_prep
+        and q >= 2
+        and m[q - 2] & (DIRECTION | STRAIGHT)
+        and turn_place(scanner, q + 2)
+    ):
+        return True  # "first left, right at the top": an elliptical turn in a list of turns
     if in_turn_slot:
         # "go right ahead" is straight on; "turn right now", "take a right now" are turns
         return nxt not in g.right_adverb_after_turn or prev in g.turn_before_adverb
@@ -165,6 +194,19 @@ def is_turn_word(scanner: SentenceScanner, q: int, in_turn_slot: bool) -> bool:
     if has_prev and m[q - 1] & BOUNDARY and not m[q - 1] & PUNCT:
         return True  # "then right at the corner"; after a bare comma a preposition still makes an adverb
     return not (has_next and m[q + 1] & RIGHT_ADVERB_NEXT)
+
+
+def turn_place(scanner: SentenceScanner, r: int) -> bool:
+    """Whether words ``r``.. are "(the) top/bottom/end/corner...": where a corridor ends or meets another."""
+    if r < len(scanner.words) and scanner.masks[r] & DETERMINER:
+        r += 1
+    return r < len(scanner.words) and scanner.words[r] in scanner.grammar.turn_place_noun
+
+
+def ends_subject(scanner: SentenceScanner, q: int) -> bool:
+    """Whether a verb-subject phrase of two words ends right before word ``q`` ("you've")."""
+    found = scanner.at(q - 2, VERB_SUBJECT, "verb_subject") if q >= 2 else None
+    return found is not None and found.end == q
 
 
 def opens_talk(scanner: SentenceScanner, r: int) -> bool:
@@ -177,10 +219,22 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
     w, m, g = scanner.words, scanner.masks, scanner.grammar
     found = scanner.at(p, STRAIGHT, "straight")
     if found is not None:
-        return scanner.seg("straight", p, found.end, ["U"], "sym.straight"), found.end
+        end = found.end
+        if (
+            end == p + 1
+            and end < len(w)
+            and w[end] in g.straight_away_tail
+            and not (p > 0 and m[p - 1] & MOTION_VERB)
+        ):
+            return scanner.seg(
+                "distance", p, end + 1, [], "sym.at_once"
+            ), end + 1  # "turn left straight away"
+        return scanner.seg("straight", p, end, ["U"], "sym.straight"), end
     if m[p] & ALONG_PREP and p > 0 and m[p - 1] & MOTION_VERB and p + 1 < len(w) and w[p + 1] in g.along_goal:
         # "go down to the main gallery", "walk up to the desk": along the way to a landmark
         return scanner.seg("straight", p, p + 1, ["U"], "sym.along"), p + 1
+    if m[p] & ALONG_PREP and p > 0 and m[p - 1] & COPULA:
+        return None  # "it's along the office corridor": where it is
     if m[p] & ALONG_PREP or w[p] in g.follow_verb:
         q = p + 1
         if q < len(w) and m[q] & DETERMINER:
@@ -204,8 +258,14 @@ def straight(scanner: SentenceScanner, p: int, after_verb: bool) -> Found:
                 end += 1
             else:
                 return None
-        if end < len(w) and (m[end] & DIRECTION or w[end] in g.to_place):
+        if end < len(w) and m[end] & DIRECTION:
             return None
+        if w[end - 1] in g.side_prep and end + 1 < len(w) and m[end] & DETERMINER and m[end + 1] & DIRECTION:
+            return None  # "keeping on the left-hand side": where to stay, not straight on
+        if end < len(w) and w[end] in g.to_place:  # "keep going to the food court" = U; "to the left" is not
+            r = end + 2 if end + 1 < len(w) and m[end + 1] & DETERMINER else end + 1
+            if r < len(w) and m[r] & DIRECTION:
+                return None
         return scanner.seg("straight", p, end, ["U"], "sym.continue"), end
     return None
 
