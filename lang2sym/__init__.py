@@ -27,6 +27,7 @@ _EXPORTS = {
     "Symbol": "guidance",
     "Cue": "guidance",
     "Landmark": "guidance",
+    "Unresolved": "guidance",
     "RuleSet": "rules.ruleset",
     "Rule": "rules.ruleset",
     "RuleError": "rules.ruleset",
@@ -38,7 +39,7 @@ __all__ = sorted(_EXPORTS)
 if TYPE_CHECKING:  # pragma: no cover
     from .audio import analyze_audio
     from .floorplan import FloorPlan
-    from .guidance import Cue, Guidance, Landmark, Symbol
+    from .guidance import Cue, Guidance, Landmark, Symbol, Unresolved
     from .pipeline.api import MAX_CHARS, Symbolizer, build_pipeline, symbolize
     from .rules.ruleset import Rule, RuleError, RuleSet
     from .trust import TrustConfig

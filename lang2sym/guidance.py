@@ -270,9 +270,48 @@ class AudioInfo:
 
 
 @dataclass(frozen=True)
+class Unresolved:
+    """A motion the symbol alphabet cannot say (spec section 1, "Unresolved"): it gave no symbol, so the
+    route the symbols give is partial. ``kind`` is ``angle`` ("turn 45 degrees"), ``map`` (compass and page
+    directions, "clockwise"), ``floor`` (stairs, lifts, "go down to the basement") or ``around`` ("go round
+    the lake"); ``why`` says why no symbol says it and ``rule`` is the id of the rule that found it."""
+
+    text: str
+    start: int
+    end: int
+    kind: str
+    why: str
+    rule: str
+
+    def __init__(self, text: str, start: int, end: int, kind: str, why: str, rule: str) -> None:
+        # written out for the compiled engine: see lang2sym/frozen.py
+        object.__setattr__(self, "text", text)
+        object.__setattr__(self, "start", start)
+        object.__setattr__(self, "end", end)
+        object.__setattr__(self, "kind", kind)
+        object.__setattr__(self, "why", why)
+        object.__setattr__(self, "rule", rule)
+
+    def __reduce__(self) -> tuple:
+        return reduce_frozen(self)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "text": self.text,
+            "start": self.start,
+            "end": self.end,
+            "kind": self.kind,
+            "why": self.why,
+            "rule": self.rule,
+        }
+
+
+@dataclass(frozen=True)
 class Guidance:
     """Symbolized guidance. ``tau_h`` is the mean symbol confidence, or None when there are no symbols.
 
+    ``unresolved`` holds the motions no symbol can say (they gave none); when there is one the guidance is
+    not :attr:`complete`, and a robot should ask again rather than take the symbols for the whole route.
     ``audio`` is set only for guidance analysed from a recording (see :func:`lang2sym.analyze_audio`).
     """
 
@@ -283,6 +322,7 @@ class Guidance:
     fluent_text: str = ""
     tau_h: float | None = field(default=None)
     audio: AudioInfo | None = None
+    unresolved: tuple[Unresolved, ...] = ()
 
     def __init__(
         self,
@@ -293,6 +333,7 @@ class Guidance:
         fluent_text: str = "",
         tau_h: float | None = None,
         audio: AudioInfo | None = None,
+        unresolved: tuple[Unresolved, ...] = (),
     ) -> None:
         # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "text", text)
@@ -302,6 +343,7 @@ class Guidance:
         object.__setattr__(self, "fluent_text", fluent_text)
         object.__setattr__(self, "tau_h", tau_h)
         object.__setattr__(self, "audio", audio)
+        object.__setattr__(self, "unresolved", unresolved)
 
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
@@ -315,6 +357,11 @@ class Guidance:
     def confidences(self) -> list[float]:
         return [s.confidence for s in self.symbols]
 
+    @property
+    def complete(self) -> bool:
+        """False when some motion gave no symbol (:attr:`unresolved`): the symbols are part of the route."""
+        return not self.unresolved
+
     def to_dict(self) -> dict[str, Any]:
         """The CLI's JSON record (without input fields): flat symbol and confidence lists plus the details."""
         out: dict[str, Any] = {
@@ -324,6 +371,8 @@ class Guidance:
             "tau_h": None if self.tau_h is None else round(self.tau_h, 4),
             "cues": [c.to_dict() for c in self.cues],
             "landmarks": [lm.to_dict() for lm in self.landmarks],
+            "unresolved": [u.to_dict() for u in self.unresolved],
+            "complete": not self.unresolved,
             "fluent_text": self.fluent_text,
             "phrases": [s.to_dict() for s in self.symbols],
         }

@@ -175,14 +175,17 @@ class UncertaintyComponent(RuleComponent):
 
 
 class SymbolizerComponent(RuleComponent):
-    """lang2sym_symbolizer: ``doc._.l2s_guidance``, and the cues and phrases as ``doc.spans``."""
+    """lang2sym_symbolizer: ``doc._.l2s_guidance``, and the cues, phrases and unresolved motions as
+    ``doc.spans``."""
 
-    def __init__(self, nlp: Language, name: str, config: TrustConfig, cues_key, phrases_key):
+    def __init__(
+        self, nlp: Language, name: str, config: TrustConfig, cues_key, phrases_key, unresolved_key=None
+    ):
         super().__init__(nlp, name, config)
-        self.cues_key, self.phrases_key = cues_key, phrases_key
+        self.cues_key, self.phrases_key, self.unresolved_key = cues_key, phrases_key, unresolved_key
 
     def _make_worker(self, lexicon):
-        return GuidanceBuilder(lexicon, self.config, self.cues_key, self.phrases_key)
+        return GuidanceBuilder(lexicon, self.config, self.cues_key, self.phrases_key, self.unresolved_key)
 
     def __call__(self, doc, spans: bool = True):
         """``spans=False`` (per call: ``nlp.pipe(texts, component_cfg={name: {"spans": False}})``) leaves the
@@ -232,6 +235,7 @@ def make_uncertainty(nlp: Language, name: str) -> UncertaintyComponent:
         **_DEFAULT_TRUST,
         "cues_key": extensions.CUE_SPANS,
         "phrases_key": extensions.PHRASE_SPANS,
+        "unresolved_key": extensions.UNRESOLVED_SPANS,
     },
     default_score_weights={
         f"spans_{extensions.CUE_SPANS}_f": 1.0,
@@ -243,9 +247,15 @@ def make_uncertainty(nlp: Language, name: str) -> UncertaintyComponent:
     },
 )
 def make_symbolizer(
-    nlp: Language, name: str, trust: TrustConfig, cues_key: str | None, phrases_key: str | None
+    nlp: Language,
+    name: str,
+    trust: TrustConfig,
+    cues_key: str | None,
+    phrases_key: str | None,
+    unresolved_key: str | None,
 ) -> SymbolizerComponent:
     """Symbols, per-symbol confidence and tau_h in ``doc._.l2s_guidance``; the cues (label: their type) in
-    ``doc.spans[cues_key]`` and the action phrases (label: their symbols) in ``doc.spans[phrases_key]``
-    (None: not written). Run after the detectors."""
-    return SymbolizerComponent(nlp, name, trust, cues_key, phrases_key)
+    ``doc.spans[cues_key]``, the action phrases (label: their symbols) in ``doc.spans[phrases_key]`` and the
+    motions no symbol says (label: their kind) in ``doc.spans[unresolved_key]`` (None: not written). Run
+    after the detectors."""
+    return SymbolizerComponent(nlp, name, trust, cues_key, phrases_key, unresolved_key)

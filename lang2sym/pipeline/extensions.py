@@ -41,6 +41,7 @@ GUIDANCE: Final = "l2s_guidance"
 #: ``doc.spans`` keys
 CUE_SPANS: Final = "lang2sym_cues"
 PHRASE_SPANS: Final = "lang2sym_phrases"
+UNRESOLVED_SPANS: Final = "lang2sym_unresolved"
 
 
 @dataclass(frozen=True)

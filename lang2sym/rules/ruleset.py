@@ -250,6 +250,7 @@ class RuleSet:
         for package, name in (
             ("lang2sym.disfluency", "cues.jsonl"),
             ("lang2sym.symbolizer", "lexicon.jsonl"),
+            ("lang2sym.symbolizer", "unresolved.jsonl"),
         ):
             resource = resources.files(package).joinpath("data", name)
             rules.extend(parse_lines(file_lines(resource, f"{package}/data/{name}", RuleError)))

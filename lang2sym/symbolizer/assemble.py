@@ -14,7 +14,7 @@ from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
 
 from ..disfluency.base import RawCue, RawRepair
-from ..guidance import Cue, Guidance, Landmark, Symbol
+from ..guidance import Cue, Guidance, Landmark, Symbol, Unresolved
 from ..pipeline.features import TokenFeatures, first_from, last_before
 from ..rules.categories import SCOPE_DEFAULTS, Scope
 from ..rules.lexicon import PUNCT, SPACE, Lexicon
@@ -91,8 +91,10 @@ class Assembler:
         hesitations: Sequence[RawCue] = (),
         repairs: Sequence[RawRepair] = (),
         scope_cues: Sequence[RawCue] = (),
+        unresolved: Sequence[tuple[int, int, str, str, str]] = (),
     ) -> tuple[Guidance, list[tuple[int, int]]]:
-        """The Guidance, and the token range of each of its cues."""
+        """The Guidance, and the token range of each of its cues; ``unresolved``: (first token, end token,
+        kind, rule, why) of the motions no symbol says."""
         has_cues = hesitations or repairs or scope_cues
         targets = _Targets(f, phrases, removed, self.words) if has_cues and phrases else None
         cues: list[_PendingCue] = []
@@ -148,6 +150,10 @@ class Assembler:
                     symbols.append(Symbol(direction, 1.0, start, end, phrase_text, phrase.rule))
                 n += 1
         marks = tuple(Landmark(f.span_text(a, b + 1), *f.chars(a, b + 1)) for a, b in landmarks)
+        motions: list[Unresolved] = []
+        for a, b, kind, rule, why in unresolved:
+            first, last = f.chars(a, b)
+            motions.append(Unresolved(text[first:last], first, last, kind, why, rule))
         guidance = Guidance(
             text=text,
             symbols=tuple(symbols),
@@ -155,6 +161,7 @@ class Assembler:
             landmarks=marks,
             fluent_text=fluent_text,
             tau_h=tau_h([s.confidence for s in symbols]),
+            unresolved=tuple(motions),
         )
         return guidance, cue_tokens
 

@@ -15,6 +15,7 @@ from ..rules.lexicon import BIT, SPACE, Lexicon
 from ..trust import TrustConfig
 from .assemble import Assembler
 from .parser import DirectionParser
+from .unresolved import UNRESOLVED_CUE, UnresolvedFinder, suppress
 
 _COMMA_RUN: Final = re.compile(",{2,}")
 _SPACED_PUNCT: Final = tuple((" " + punct, punct) for punct in (",", ".", "?", "!", ";", ":"))
@@ -34,12 +35,15 @@ class GuidanceBuilder:
         config: TrustConfig,
         cue_spans: str | None = extensions.CUE_SPANS,
         phrase_spans: str | None = extensions.PHRASE_SPANS,
+        unresolved_spans: str | None = extensions.UNRESOLVED_SPANS,
     ):
         self.lexicon = lexicon
         self.config = config
         self.parser = DirectionParser(lexicon)
         self.assembler = Assembler(config, lexicon)
+        self.unresolved = UnresolvedFinder(lexicon)
         self.cue_spans, self.phrase_spans = cue_spans, phrase_spans
+        self.unresolved_spans = unresolved_spans
         self._hashes: dict[int, tuple] = {}  # id(string store) -> (the store, {label: hash})
 
     def __call__(self, doc: Doc, spans: bool = True) -> Doc:
@@ -64,19 +68,27 @@ class GuidanceBuilder:
             if (f.masks[i] | f.heads[i]) & _DIRECTION
             and (found := self.lexicon.match(f.norms, i, "direction")) is not None
         ]
-        parsed = self.parser.parse(f, sentences(f, skip), hints)
+        words = sentences(f, skip)
+        parsed = self.parser.parse(f, words, hints)
+        phrases = parsed.phrases
+        unresolved = self.unresolved.find(f, words) if f.present & UNRESOLVED_CUE else []
+        if (
+            unresolved
+        ):  # "turn 45 degrees left" gives no L: the motion's phrases go, one without symbols stays
+            phrases = suppress(phrases, unresolved)
         guidance, cue_tokens = self.assembler.build(
             f,
-            parsed.phrases,
+            phrases,
             parsed.landmarks,
             removed,
             fluent_text(f, removed),
             hesitations,
             repairs,
             scope_cues,
+            [(u.first, u.last + 1, u.kind, u.rule, u.why) for u in unresolved],
         )
         extensions.put(doc, extensions.GUIDANCE, guidance)
-        if spans and (self.cue_spans or self.phrase_spans):
+        if spans and (self.cue_spans or self.phrase_spans or self.unresolved_spans):
             label = self._labels(doc)
             if self.cue_spans:
                 doc.spans[self.cue_spans] = [
@@ -86,7 +98,13 @@ class GuidanceBuilder:
             if self.phrase_spans:
                 doc.spans[self.phrase_spans] = [
                     Span(doc, p.first, p.last + 1, label=label(" ".join(p.symbols)), span_id=label(p.rule))
-                    for p in parsed.phrases
+                    for p in phrases
+                    if p.symbols
+                ]
+            if self.unresolved_spans:
+                doc.spans[self.unresolved_spans] = [
+                    Span(doc, u.first, u.last + 1, label=label(u.kind), span_id=label(u.rule))
+                    for u in unresolved
                 ]
         return doc
 
