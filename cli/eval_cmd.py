@@ -149,6 +149,31 @@ def _routes_lines(module: Any, report: Any) -> list[str]:
     ]
     for f in report.failures:
         lines += ["", f"[{f['id']}] {f['problem']}", f"  {f['text']}"]
+    if report.gold is not None:
+        lines += ["", *_gold_lines(report.gold)]
+    return lines
+
+
+def _gold_lines(gold: Any) -> list[str]:
+    """The scores on the blind gold labels (lang2sym.evaluation.routes_gold)."""
+    rows = {**gold.sources, "all": gold.total}
+    lines = [
+        "Blind gold (lines 1-100 of maptask.jsonl and scout.jsonl): symbols and confidence exact on the "
+        "decidable lines with gold symbols; unresolved spans match when of the same kind and overlapping",
+        f"{'':<8}  {'lines':>5}  {'decid.':>6}  {'w/ sym':>6}  {'sym exact':>9}  {'conf exact':>10}  "
+        f"{'complete':>8}  {'unres P':>7}  {'R':>5}  {'F1':>5}",
+    ]
+    for name, c in rows.items():
+        d, u = c.to_dict(), c.span_total
+        lines.append(
+            f"{name:<8}  {c.lines:>5}  {c.decidable:>6}  {c.with_symbols:>6}  {d['symbols_exact']:>9.3f}  "
+            f"{d['confidence_exact']:>10.3f}  {d['complete_agreement']:>8.3f}  {u.precision:>7.3f}  "
+            f"{u.recall:>5.3f}  {u.f1:>5.3f}"
+        )
+    for m in gold.misses:
+        lines += ["", f"[{m['id']}] gold {m['gold']}", f"  ours {m['ours']}"]
+        if "text" in m:
+            lines.append(f"  {m['text']}")
     return lines
 
 

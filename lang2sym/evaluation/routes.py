@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from .corpora import corpus_files, read_jsonl
+from .routes_gold import GoldReport, load_gold, score
 from .runner import symbolize_all
 
 DEFAULT = "routes"
@@ -70,6 +71,7 @@ class RoutesReport:
     cutoffs_abandoned: int = 0
     markup_left: int = 0
     failures: list[dict[str, str]] = field(default_factory=list)
+    gold: GoldReport | None = None  # the scores on the lines with blind gold labels (Map Task, SCOUT)
 
     @property
     def total(self) -> SourceCounts:
@@ -112,6 +114,7 @@ class RoutesReport:
             },
             "markup_left_in_fluent_text": self.markup_left,
             "failures": self.failures,
+            "gold": None if self.gold is None else self.gold.to_dict(),
         }
 
 
@@ -124,9 +127,10 @@ def load(path: str | Path | None = None, limit: int | None = None) -> list[Item]
     return items
 
 
-def evaluate(symbolizer, items: list[Item], failures: int = 0) -> RoutesReport:
+def evaluate(symbolizer, items: list[Item], failures: int = 0, gold: bool = True) -> RoutesReport:
     """Run ``symbolizer`` over ``items`` and count; keep up to ``failures`` examples of what went wrong
-    (crashes, misread pauses and cut-offs, markup left in the text) and of instructions without symbols."""
+    (crashes, misread pauses and cut-offs, markup left in the text) and of instructions without symbols.
+    With ``gold``, the items that have a shipped gold label (:mod:`.routes_gold`) are scored against it."""
     report = RoutesReport()
     run = symbolize_all(symbolizer, [item.text for item in items])
     report.texts_per_second = run.texts_per_second
@@ -175,4 +179,8 @@ def evaluate(symbolizer, items: list[Item], failures: int = 0) -> RoutesReport:
             report.markup_left += 1
             fail(item, "markup left in fluent_text")
     report.failures.extend(no_symbol[: max(0, failures - len(report.failures))])
+    if gold:
+        labels = load_gold()
+        pairs = [(labels[i.id], i.text, g) for i, g in zip(items, run.results, strict=True) if i.id in labels]
+        report.gold = score(pairs, failures) if pairs else None
     return report
