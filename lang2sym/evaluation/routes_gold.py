@@ -4,9 +4,9 @@
 - **symbols exact**: the predicted symbols equal the gold ones, on the *decidable* lines whose gold has
   symbols (a line the spec does not decide has no single right answer);
 - **confidence exact**: the symbols and every confidence (within 1e-6) equal, on the same lines;
-- **unresolved-span F1**, on all decidable lines: a predicted span is correct when it shares a character with
-  a gold span of the **same kind**, and a gold span is found when a predicted span of its kind overlaps it (the
-  matching of :func:`lang2sym.evaluation.metrics.span_prf`, as for AMI); micro-averaged over kinds and lines;
+- **unresolved-span F1**, on all decidable lines: a predicted span is correct when it shares a character
+  with a gold span of the **same kind**, and a gold span is found when a predicted span of its kind overlaps it
+  (the matching of :func:`lang2sym.evaluation.metrics.span_prf`, as for AMI); micro-averaged over kinds and lines;
 - **complete agreement**: the share of decidable lines whose ``complete`` flag matches the gold.
 
 Map Task's licence (CC BY-NC-SA) keeps its text out of the repository: its gold lines hold ids and offsets
@@ -93,7 +93,14 @@ class GoldCounts:
         return total(self.spans.values())
 
     def add(self, other: GoldCounts) -> None:
-        for name in ("lines", "decidable", "with_symbols", "symbols_exact", "confidence_exact", "complete_agree"):
+        for name in (
+            "lines",
+            "decidable",
+            "with_symbols",
+            "symbols_exact",
+            "confidence_exact",
+            "complete_agree",
+        ):
             setattr(self, name, getattr(self, name) + getattr(other, name))
         for kind in KINDS:
             self.spans[kind] += other.spans[kind]
@@ -110,7 +117,9 @@ class GoldCounts:
             "confidence_exact": share(self.confidence_exact, self.with_symbols),
             "complete_agreement": share(self.complete_agree, self.decidable),
             "unresolved": self.span_total.to_dict(),
-            "unresolved_by_kind": {kind: prf.to_dict() for kind, prf in self.spans.items() if prf.gold or prf.pred},
+            "unresolved_by_kind": {
+                kind: prf.to_dict() for kind, prf in self.spans.items() if prf.gold or prf.pred
+            },
         }
 
 
@@ -165,14 +174,19 @@ def score(pairs: Sequence[tuple[GoldLine, str, Any]], failures: int = 0) -> Gold
         spans_right = True
         for kind in KINDS:
             found = span_prf(
-                [(a, b) for a, b, k in pred_spans if k == kind], [(a, b) for a, b, k in gold.unresolved if k == kind]
+                [(a, b) for a, b, k in pred_spans if k == kind],
+                [(a, b) for a, b, k in gold.unresolved if k == kind],
             )
             counts.spans[kind] += found
             spans_right = spans_right and found.pred_correct == found.pred and found.gold_found == found.gold
         if not (right_symbols and right_confidence and spans_right) and len(report.misses) < failures:
             miss: dict[str, Any] = {
                 "id": gold.id,
-                "gold": {"symbols": gold.symbols, "confidence": gold.confidence, "unresolved": gold.unresolved},
+                "gold": {
+                    "symbols": gold.symbols,
+                    "confidence": gold.confidence,
+                    "unresolved": gold.unresolved,
+                },
                 "ours": {"symbols": symbols, "confidence": confidence, "unresolved": pred_spans},
             }
             if gold.text is not None:  # CC0: the text may be shown

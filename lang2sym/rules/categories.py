@@ -114,12 +114,19 @@ LEXICON_CATEGORIES: Final = {
     "connective": "one-word: after a hedge (and a comma) these make it post-positioned "
     "('left, I think, then')",
     "sentence_end": "one-word: punctuation that ends a hedge's sentence for post-positioning (. ! ? ;)",
-    # motions the alphabet cannot say (lang2sym/symbolizer/data/unresolved.jsonl): a trigger's value is its why
+    # motions the alphabet cannot say (symbolizer/data/unresolved.jsonl): a trigger's value is its why
     "unresolved_cue": "every word an unresolved motion needs: a text with none of them is not searched",
     "angle_unit": "one-word: degrees: 'turn 45 degrees' is an angle (unresolved)",
     "gateway_angle": "one-word: the angles that are symbols (90, 180)",
     "angle_word": "one-word: diagonally, angle: an angle with no number (unresolved)",
-    "angle_gap": "one-word: words between a turn verb, an angle and its side ('turn about 45 degrees to your left')",
+    "bearing_word": "one-word: bearing, heading: an angle naming a compass heading is a map direction",
+    "map_line": "one-word: diagonally, horizontally, upwards: a line on the map or page (unresolved, map)",
+    "landmark_side": "one-word: 'of' after a side: 'to the left of the well' is a side of a landmark (map)",
+    "map_up_down": "one-word: up, down: in guidance about a map they are page directions (map)",
+    "map_register": "one-word: words that say the guidance is about a map, a page or open country (page, "
+    "inches, north, hill, river): there up/down are directions on the ground or page",
+    "angle_gap": "one-word: words between a turn verb, an angle and its side ('turn about 45 degrees to the "
+    "left')",
     "compass": "one-word: north, south...: a compass direction after a motion verb (unresolved, map)",
     "compass_after": "one-word: words after a compass word that keep it a direction ('north for 50 m')",
     "compass_lead": "one-word: words that may open a clause before its compass word ('then due north')",
@@ -140,6 +147,9 @@ LEXICON_CATEGORIES: Final = {
     "way_gap": "one-word: words between up/down or 'take' and the stairs or lift ('the main stairs')",
     "around_word": "one-word: round, around after a motion verb: going round something (unresolved)",
     "around_verb": "one-word: circle, loop: going round something (unresolved)",
+    "around_turn_verb": "one-word: turn, spin: '(turn) back/all the way around' is D, not going round",
+    "around_corner": "one-word: corner, bend: round one with a side is a turn; round anything else is "
+    "going round",
     "around_lead": "one-word: words between a motion verb and round ('go all the way round')",
     "unresolved_verb": "one-word: verbs that open an unresolved motion besides the motion and turn verbs",
 }

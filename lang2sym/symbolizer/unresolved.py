@@ -27,6 +27,7 @@ from typing import Final
 from ..pipeline.features import TokenFeatures
 from ..rules.lexicon import BIT, NUMERIC, PUNCT, Lexicon
 from .classes import (
+    ALONG_PREP,
     BOUNDARY,
     COPULA,
     DETERMINER,
@@ -35,6 +36,7 @@ from .classes import (
     MOTION_VERB,
     NUMBER,
     PATH_NOUN,
+    SCOPE_END,
     STRAIGHT,
     TURN_AROUND,
     TURN_VERB,
@@ -44,9 +46,9 @@ from .segments import Phrase
 #: the mask of the words an unresolved motion needs: a text with none is not searched
 UNRESOLVED_CUE: Final = BIT["unresolved_cue"]
 _VERB: Final = MOTION_VERB | TURN_VERB
-_CLAUSE_END: Final = PUNCT | BOUNDARY
+_CLAUSE_END: Final = PUNCT | BOUNDARY | SCOPE_END  # "but" opens a clause too
 #: Overlapping spans become one, of the kind that comes first here.
-KINDS: Final = ("angle", "map", "around", "floor")
+KINDS: Final = ("around", "map", "angle", "floor")
 #: How far back (in words) a span reaches for the verb of its motion.
 _VERB_REACH: Final = 4
 
@@ -98,6 +100,12 @@ class UnresolvedFinder:
         self.around_word = words("around_word")
         self.around_verb = words("around_verb")
         self.around_lead = words("around_lead")
+        self.around_turn_verb = words("around_turn_verb")
+        self.around_corner = words("around_corner")
+        self.bearing_word = words("bearing_word")
+        self.map_line = words("map_line")
+        self.landmark_side = words("landmark_side")
+        self.map_register = words("map_register")
         self.verbs = words("unresolved_verb")
         self.article = words("indefinite_article")
         self.transparent = words("transparent_punct")
@@ -119,8 +127,11 @@ class UnresolvedFinder:
     def find(self, f: TokenFeatures, sentences: list[list[int]]) -> list[Span]:
         """The unresolved spans of the Doc (token indices), in text order, overlapping ones merged."""
         out: list[Span] = []
+        # guidance about a map, a page or open country ("an inch", "the page", "north", "the river"): there
+        # up/down are directions on the ground or page, not floor changes
+        on_map = any(word in self.map_register for word in f.norms)
         for idx in sentences:
-            reader = _Sentence(self, idx, f.norms, f.masks, f.heads)
+            reader = _Sentence(self, idx, f.norms, f.masks, f.heads, on_map)
             for span in reader.spans():
                 out.append(Span(idx[span.first], idx[span.last], span.kind, span.rule, span.why))
         return merge(out)
@@ -153,12 +164,19 @@ def suppress(phrases: list[Phrase], spans: list[Span]) -> list[Phrase]:
 class _Sentence:
     """One sentence's words (normalised texts, masks, heads) and the rules that read them."""
 
-    __slots__ = ("g", "w", "m", "h", "n")
+    __slots__ = ("g", "w", "m", "h", "n", "on_map")
 
     def __init__(
-        self, g: UnresolvedFinder, idx: list[int], norms: list[str], masks: list[int], heads: list[int]
+        self,
+        g: UnresolvedFinder,
+        idx: list[int],
+        norms: list[str],
+        masks: list[int],
+        heads: list[int],
+        on_map: bool,
     ):
         self.g = g
+        self.on_map = on_map
         self.w: list[str] = [norms[i] for i in idx]
         self.m: list[int] = [masks[i] for i in idx]
         self.h: list[int] = [heads[i] for i in idx]
@@ -191,7 +209,11 @@ class _Sentence:
             elif word in g.floor_level:
                 found = self.floor_level(p, clause)
             elif word in g.up_down:
-                found = self.bare_up_down(p)
+                found = self.bare_up_down(p) or self.straight_up_down(p, clause)
+            elif word in g.map_line:
+                found = self.map_line(p, clause)
+            elif word in g.landmark_side:
+                found = self.landmark_side(p, clause)
             elif word in g.around_word:
                 found = self.around(p, clause)
             elif word in g.around_verb:
@@ -258,6 +280,8 @@ class _Sentence:
             r += 1
         if not turned:
             return None  # "divided by three hundred degrees", "it's twenty degrees outside"
+        if any(w[k] in g.bearing_word for k in range(max(clause, first - 2), p)):
+            return self.span(first, last, "map", w[p], "angle_unit")  # "turn to bearing 300 degrees"
         return self.span(first, last, "angle", w[p], "angle_unit")
 
     def number_and(self, q: int, clause: int) -> bool:
@@ -312,19 +336,15 @@ class _Sentence:
         return self.span(verb if verb >= 0 else clause, last, "map", w[p], "compass")
 
     def page(self, p: int, clause: int) -> Span | None:
-        """ "up the page", "towards the top of the map", "across the page"."""
+        """ "go up the page", "come towards the top of the map", "move across the page"; a motion, not a
+        place on the page ("an inch from the bottom of the page", "on my map")."""
         w, m, g = self.w, self.m, self.g
         if not (p >= 2 and m[p - 1] & DETERMINER and w[p - 2] in g.page_prep):
             return None
-        first = p - 2
-        verb = self.verb_before(first + 1, clause, 8)
-        if verb >= 0:
-            first = verb
-        elif self.copula_in(clause, p):
+        verb = self.verb_before(p - 1, clause, 8)
+        if verb < 0 and p - 2 != clause:  # "Up the page, then left": elliptical, at its clause's start
             return None
-        else:
-            first = clause
-        return self.span(first, p, "map", w[p], "page_word")
+        return self.span(verb if verb >= 0 else clause, p, "map", w[p], "page_word")
 
     def clockwise(self, p: int, clause: int) -> Span | None:
         """ "turn clockwise", "go anti-clockwise round the pond" ("round" makes it ``around``: merged)."""
@@ -404,7 +424,7 @@ class _Sentence:
         if q < self.n and w[q] in g.level_lead:
             q += 1
         r = q + 1 if q < self.n and m[q] & DETERMINER else q
-        for s in range(r, min(r + 3, self.n)):
+        for s in range(r, min(r + 5, self.n)):
             if m[s] & _CLAUSE_END:
                 break
             if m[s] & PATH_NOUN or w[s] in g.page_word:
@@ -414,7 +434,60 @@ class _Sentence:
             last = q - 1
             while last + 1 < self.n and last - p < 6 and not m[last + 1] & (_CLAUSE_END | _VERB | DIRECTION):
                 last += 1
+        if self.on_map:
+            return self.span(p - 1, last, "map", w[p], "map_up_down")
         return self.span(p - 1, last, "floor", w[p], "up_down")
+
+    def straight_up_down(self, p: int, clause: int) -> Span | None:
+        """On a map, "go straight down" is a straight line down the page: a map direction, no ``U``."""
+        if not (self.on_map and p > clause and self.m[p - 1] & STRAIGHT):
+            return None
+        verb = self.verb_before(p - 1, clause)
+        return self.span(verb if verb >= 0 else p - 1, p, "map", self.w[p], "map_up_down")
+
+    def map_line(self, p: int, clause: int) -> Span | None:
+        """ "go horizontally towards your right", "draw a diagonal line", "sloping to the left": a line on
+        the page, with the side it goes to (no ``L``/``R`` of its own)."""
+        w, m, g = self.w, self.m, self.g
+        verb = self.verb_before(p, clause, _VERB_REACH + 2)
+        last = p
+        r = p + 1
+        while r < self.n and r - p <= 4 and not m[r] & _CLAUSE_END:
+            if m[r] & DIRECTION:
+                last = r
+                break
+            if not (w[r] in g.angle_gap or w[r] in g.up_down or w[r] in g.compass or m[r] & ALONG_PREP):
+                break
+            r += 1
+        if verb < 0 and (last == p or self.copula_in(clause, p)):
+            return None  # "the diagonal corridor": an adjective
+        return self.span(verb if verb >= 0 else p, last, "map", w[p], "map_line")
+
+    def landmark_side(self, p: int, clause: int) -> Span | None:
+        """ "go to the left of the well", "come out at the left-hand side of the fort": a side of a landmark,
+        not the listener's; not "the left side of the corridor" (a path) nor after a copula (a place)."""
+        w, m = self.w, self.m
+        q = p - 1
+        while q > clause and p - q <= 4 and not m[q] & DIRECTION and w[q] not in self.g.angle_gap:
+            q -= 1  # back over "-hand side", "edge"
+        if q < clause or not m[q] & DIRECTION:
+            return None
+        verb = self.verb_before(q, clause, 8)
+        if verb < 0:
+            return None
+        last = p
+        r = p + 1
+        if r < self.n and m[r] & DETERMINER:
+            last = r  # "to the left of that"
+            r += 1
+        while r < self.n and r - p <= 5 and not m[r] & (_CLAUSE_END | _VERB | DIRECTION):
+            if m[r] & PATH_NOUN:
+                return None  # "down the left side of the corridor": along a path
+            last = r
+            r += 1
+        if last == p:
+            return None
+        return self.span(verb, last, "map", w[p], "landmark_side")
 
     # -- around ----------------------------------------------------------------------------------------
     def around(self, p: int, clause: int) -> Span | None:
@@ -428,6 +501,8 @@ class _Sentence:
         while q >= clause and p - q <= 4 and w[q] in g.around_lead:
             q -= 1
         verb = q if q >= clause and self.is_verb(q) else -1
+        if verb >= 0 and w[verb] in g.around_turn_verb:
+            return None  # "turn around", "turn back around", "turn all the way around": D
         if verb >= 0 and (h[verb] | m[verb]) & TURN_AROUND:
             found = self.g.lex.match(w, verb, "turn_around")
             if found is not None and found.end > p:
@@ -436,14 +511,17 @@ class _Sentence:
             return None  # "it's around the corner": a place
         last = p
         r = p + 1
-        while r < self.n and r - p <= 5 and not m[r] & (_CLAUSE_END | _VERB):
-            if m[r] & DIRECTION:
-                return None  # "round the corner to the left": the side decides
+        corner = False
+        while r < self.n and r - p <= 5 and not m[r] & (_CLAUSE_END | _VERB | DIRECTION):
+            corner = corner or w[r] in g.around_corner
             last = r
             r += 1
         while r < self.n and not m[r] & _CLAUSE_END:
             if m[r] & DIRECTION:
-                return None
+                if corner:
+                    return None  # "round the corner to the left": turning a corner with a side is a turn
+                last = r  # "go round the lake to the right": which way round, still going round it
+                break
             r += 1
         return self.span(verb if verb >= 0 else p, last, "around", w[p], "around_word")
 

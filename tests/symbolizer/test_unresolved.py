@@ -22,9 +22,8 @@ def _unresolved(g):
         ("turn forty five degrees to your left", [], [("angle", "turn forty five degrees to your left")]),
         ("turn left about sixty degrees", [], [("angle", "turn left about sixty degrees")]),
         ("forty five degrees to the right", [], [("angle", "forty five degrees to the right")]),
-        ("rotate 270 degrees clockwise", [], [("angle", "rotate 270 degrees clockwise")]),
+        ("rotate 270 degrees to the right", [], [("angle", "rotate 270 degrees to the right")]),
         ("go straight, then turn 135 degrees right", ["U"], [("angle", "turn 135 degrees right")]),
-        ("head diagonally across the hall", [], [("angle", "head diagonally")]),
     ],
 )
 def test_angles_other_than_90_and_180_are_unresolved(symbolizer, text, symbols, spans):
@@ -64,6 +63,24 @@ def test_gateway_angles_and_other_degrees_are_not_unresolved(symbolizer, text, s
         ("you come up towards the top of the page", [], [("map", "come up towards the top of the page")]),
         ("go anti-clockwise", [], [("map", "go anti-clockwise")]),
         ("head left towards the west", [], [("map", "head left towards the west")]),
+        # an angle to a compass heading or bearing, "clockwise": the map kind wins (labeller's case 18)
+        ("turn forty five degrees south west", [], [("map", "turn forty five degrees south west")]),
+        ("turn to bearing three hundred degrees", [], [("map", "bearing three hundred degrees")]),
+        ("rotate 270 degrees clockwise", [], [("map", "rotate 270 degrees clockwise")]),
+        # a line on the page or the ground, with its side
+        ("head diagonally across the hall", [], [("map", "head diagonally")]),
+        ("now go horizontally towards your right", [], [("map", "go horizontally towards your right")]),
+        # a side of a landmark is not the listener's side
+        ("go to the left of the well", [], [("map", "go to the left of the well")]),
+        (
+            "come out at the right-hand side of the fort",
+            [],
+            [("map", "come out at the right-hand side of the fort")],
+        ),
+        # up/down in guidance about a map or open country is a direction there, not a floor change
+        ("go down about two inches and then left", ["L"], [("map", "go down")]),
+        ("come down from the mountain", [], [("map", "come down")]),
+        ("go straight up towards the river", [], [("map", "go straight up")]),
     ],
 )
 def test_compass_and_page_directions_are_unresolved(symbolizer, text, symbols, spans):
@@ -80,6 +97,8 @@ def test_compass_and_page_directions_are_unresolved(symbolizer, text, symbols, s
         ("the north entrance is on your left", []),
         ("West entrance? Go straight, then turn right twice.", ["U", "R", "R"]),
         ("it's north of the lobby", []),  # a place, no motion
+        ("about an inch from the bottom of the page there is a lake", []),  # a place on the page
+        ("the lab is on the left side of the corridor", []),
     ],
 )
 def test_compass_words_that_name_a_place_are_not_unresolved(symbolizer, text, symbols):
@@ -143,6 +162,10 @@ def test_hall_words_places_and_phrasal_verbs_are_no_floor_change(symbolizer, tex
             [("around", "walk all the way round the fountain")],
         ),
         ("circle the pond", [], [("around", "circle the pond")]),
+        # going round something with a side says which way round: still around (a corner with a side turns)
+        ("go round the lake to the right", [], [("around", "go round the lake to the right")]),
+        ("bend up round the side of the hill", [], [("around", "bend up round the side of the hill")]),
+        ("curve it round the tree", [], [("around", "curve it round the tree")]),
     ],
 )
 def test_going_round_something_is_unresolved(symbolizer, text, symbols, spans):
@@ -158,6 +181,9 @@ def test_going_round_something_is_unresolved(symbolizer, text, symbols, spans):
         ("turn round and take the first left", ["D", "L"]),
         ("go straight for around fifty metres", ["U"]),
         ("turn left around the corner", ["L"]),  # a side is given
+        ("go around the corner to the left", ["L"]),
+        ("turn all the way around", ["D"]),  # one D (labeller's case 20), not U*
+        ("turn back around", ["D"]),
         ("it's just around the corner", []),  # a place
     ],
 )
