@@ -5,8 +5,8 @@
   symbols (a line the spec does not decide has no single right answer);
 - **confidence exact**: the symbols and every confidence (within 1e-6) equal, on the same lines;
 - **unresolved-span F1**, on all decidable lines: a predicted span is correct when it shares a character
-  with a gold span of the **same kind**, and a gold span is found when a predicted span of its kind overlaps it
-  (the matching of :func:`lang2sym.evaluation.metrics.span_prf`, as for AMI); micro-averaged over kinds and lines;
+  with a gold span of the **same kind**, and a gold span is found when a predicted span of its kind overlaps
+  it (the matching of :func:`lang2sym.evaluation.metrics.span_prf`, as for AMI); summed over kinds and lines;
 - **complete agreement**: the share of decidable lines whose ``complete`` flag matches the gold.
 
 Map Task's licence (CC BY-NC-SA) keeps its text out of the repository: its gold lines hold ids and offsets
