@@ -177,5 +177,13 @@ def render_table(record: dict[str, Any]) -> str:
             )
     if record["landmarks"]:
         lines.append("landmarks " + ", ".join(f"'{lm['text']}'" for lm in record["landmarks"]))
+    if record["unresolved"]:
+        lines.append("")
+        lines.append("unresolved (no symbol says these motions: the route is incomplete, ask again)")
+        for u in record["unresolved"]:
+            lines.append(
+                f"  {u['kind']:<11} '{u['text']}' [{u['start']}:{u['end']}] rule {u['rule']}: {u['why']}"
+            )
+    lines.append(f"complete  {'yes' if record['complete'] else 'no'}")
     lines.append(f"fluent    {record['fluent_text']}")
     return "\n".join(lines)

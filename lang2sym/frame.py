@@ -22,9 +22,10 @@ if TYPE_CHECKING:  # pragma: no cover
     from .guidance import Guidance
 
 #: The added columns (each takes ``prefix``): the symbols, their confidences, tau_h (NaN without symbols),
-#: the number of symbols, the cues as the CLI record gives them, and the reason a row was not symbolized.
-OUTPUT_COLUMNS = ("symbols", "confidence", "tau_h", "n_symbols", "cues", "error")
-_DTYPES = {"tau_h": "float64", "n_symbols": "int64"}  # the others hold lists, dicts or None: object
+#: the number of symbols, the cues as the CLI record gives them, the motions no symbol says (``unresolved``),
+#: whether the symbols are the whole route (``complete``), and the reason a row was not symbolized.
+OUTPUT_COLUMNS = ("symbols", "confidence", "tau_h", "n_symbols", "cues", "unresolved", "complete", "error")
+_DTYPES = {"tau_h": "float64", "n_symbols": "int64", "complete": "bool"}  # the others: object
 
 _cache = threading.local()  # per thread: the engine keeps per-call state, so threads must not share one
 _CACHE_SIZE = 4
@@ -45,9 +46,11 @@ def symbolize_frame(
     ``text`` names the column of guidance. The values are those of the CLI's JSON record
     (:meth:`~lang2sym.guidance.Guidance.to_dict`): ``symbols`` a list of str, ``confidence`` a list of float,
     ``tau_h`` a float (NaN when there are no symbols: pandas' null, never 0), ``n_symbols`` an int, ``cues``
-    a list of dicts (as in the dataset's ``cues`` column). A row whose text is missing, not a string or longer
-    than ``lang2sym.MAX_CHARS`` gets the reason in ``error`` (None otherwise), empty lists, tau_h NaN and
-    n_symbols 0; the other rows go on. The input frame is not changed; its index and columns are kept.
+    a list of dicts (as in the dataset's ``cues`` column), ``unresolved`` a list of dicts (text, start, end,
+    kind, why, rule) and ``complete`` a bool (False when a motion gave no symbol: ask again). A row whose text
+    is missing, not a string or longer than ``lang2sym.MAX_CHARS`` gets the reason in ``error`` (None
+    otherwise), empty lists, tau_h NaN, n_symbols 0 and complete False (nothing was heard); the other rows go
+    on. The input frame is not changed; its index and columns are kept.
 
     ``symbolizer`` is used as given (one process). Otherwise a Symbolizer is built from ``config`` and
     ``rules`` (a rule file or directory path; default: the shipped rules) once per process and thread and
@@ -146,7 +149,14 @@ def _symbolize(symbolizer: Symbolizer, texts: list[str], batch_size: int) -> lis
 
 def _append(columns: dict[str, list[Any]], result: Guidance | str) -> None:
     if isinstance(result, str):
-        row: dict[str, Any] = {"symbols": [], "confidence": [], "tau_h": math.nan, "cues": []}
+        row: dict[str, Any] = {
+            "symbols": [],
+            "confidence": [],
+            "tau_h": math.nan,
+            "cues": [],
+            "unresolved": [],
+        }
+        row["complete"] = False
         row["error"] = result
     else:
         record = result.to_dict()
@@ -156,6 +166,8 @@ def _append(columns: dict[str, list[Any]], result: Guidance | str) -> None:
             "confidence": record["confidence"],
             "tau_h": math.nan if tau is None else tau,
             "cues": record["cues"],
+            "unresolved": record["unresolved"],
+            "complete": record["complete"],
             "error": None,
         }
     row["n_symbols"] = len(row["symbols"])

@@ -37,6 +37,11 @@ LEGEND = (
     ("uncertainty", "uncertainty", "hedge: lowers the symbols in its scope (A_unc)"),
     ("scope", "scope", "what a hedge covers, through the last phrase it lowers"),
     ("landmark", "landmark", "reported, never a symbol"),
+    (
+        "unresolved",
+        "unresolved",
+        "a motion no symbol says (angle, map, floor, around): the route is incomplete",
+    ),
 )
 
 CSS = """
@@ -65,6 +70,8 @@ rt { font-size: .62em; line-height: 1.2; }
 .interregnum { font-style: italic; color: #666; }
 .scope { border-bottom: 2px dotted #7a3fd1; }
 .landmark { color: #0b6e6e; font-weight: 600; }
+.unresolved { background: #ffd0d0; border-bottom: 2px solid #b83232; }
+.incomplete { color: #b83232; font-weight: 600; margin-left: 1em; }
 .cue-ref { font-size: .6em; color: #555; vertical-align: super; line-height: 0; }
 table { border-collapse: collapse; margin: .6em 0; font-size: .88em; }
 td.why { white-space: nowrap; }
@@ -138,12 +145,14 @@ def _section(g: Guidance, label: str, k: int, config: TrustConfig | None) -> str
         tau = f"tau_h = {number(g.tau_h)}"
         if g.symbols:
             tau += " = mean(" + ", ".join(number(s.confidence) for s in g.symbols) + ")"
+    incomplete = '<span class="incomplete">incomplete: ask again</span>' if g.unresolved else ""
     parts = [
         f'<section class="guidance" id="g{k}">\n',
-        f'<h2>{escape(label)}<span class="tau">{escape(tau)}</span></h2>\n',
+        f'<h2>{escape(label)}<span class="tau">{escape(tau)}</span>{incomplete}</h2>\n',
         f'<p class="text">{_annotated_text(g)}</p>\n',
         _symbol_table(g, config),
         _cue_table(g),
+        _unresolved_table(g),
     ]
     if g.fluent_text != g.text:
         parts.append(f'<p class="fluent">fluent text: {escape(g.fluent_text)}</p>\n')
@@ -164,6 +173,7 @@ def _layers(g: Guidance) -> list[tuple[int, int, str, int | None]]:
         if cue.type == "uncertainty":
             out.append((*_scope(g, cue), "scope", i))
     out.extend((lm.start, lm.end, "landmark", None) for lm in g.landmarks)
+    out.extend((u.start, u.end, "unresolved", None) for u in g.unresolved)
     clamped = [(max(0, min(a, n)), max(0, min(b, n)), css, i) for a, b, css, i in out]
     return [span for span in clamped if span[0] < span[1]]
 
@@ -314,6 +324,23 @@ def _cue_table(g: Guidance) -> str:
     return (
         '<table class="cues">\n<tr><th>#</th><th>cue</th><th>text</th><th>span</th><th>rule</th>'
         "<th>symbols changed</th><th>details</th></tr>\n" + "".join(rows) + "</table>\n"
+    )
+
+
+def _unresolved_table(g: Guidance) -> str:
+    """The motions no symbol says, with their kind, rule and why (nothing when the route is complete)."""
+    if not g.unresolved:
+        return ""
+    rows = "".join(
+        f'<tr><td><span class="unresolved">{escape(u.kind)}</span></td><td>{escape(u.text)}</td>'
+        f'<td class="num">{u.start}:{u.end}</td><td>{escape(u.rule)}</td><td>{escape(u.why)}</td></tr>\n'
+        for u in g.unresolved
+    )
+    return (
+        '<p class="note">Not complete: these motions gave no symbol, so the symbols are only part of the '
+        "route.</p>\n"
+        '<table class="unresolved-spans">\n<tr><th>kind</th><th>text</th><th>span</th><th>rule</th><th>why</th>'
+        "</tr>\n" + rows + "</table>\n"
     )
 
 

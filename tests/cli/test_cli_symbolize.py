@@ -34,6 +34,17 @@ def test_one_text_as_table():
     assert "fluent    take a left and go straight" in result.stdout
 
 
+def test_unresolved_motions_in_the_table_and_the_record():
+    result = run("Turn left, then head north", "--format", "table")
+    assert result.exit_code == 0
+    assert "unresolved (no symbol says these motions" in result.stdout
+    assert "map         'head north' [16:26] rule unres.map.compass" in result.stdout
+    assert "complete  no" in result.stdout
+    (rec,) = records(run("Turn left, then head north", "--format", "json").stdout)
+    assert rec["complete"] is False and [u["kind"] for u in rec["unresolved"]] == ["map"]
+    assert "complete  yes" in run("turn left", "--format", "table").stdout
+
+
 def test_txt_file(tmp_path):
     src = tmp_path / "in.txt"
     src.write_text("turn left\nThe lab is on your right\n\ngo straight, um, then right\n")

@@ -201,6 +201,20 @@ def test_escaping(symbolizer):
     assert "uh <i>" in cells and 'h"<x>' in cells
 
 
+def test_unresolved_motions_are_highlighted_and_listed(symbolizer):
+    g = symbolizer("Turn left, then go round the lake")
+    tree = parse(g.to_html())
+    (text,) = find(tree, "p", "text")
+    assert "".join(n.text() for n in find(text, "span", "unresolved")) == "go round the lake"
+    assert "incomplete: ask again" in find(tree, "h2")[0].text()
+    (table,) = find(tree, "table", "unresolved-spans")
+    cells = [n.text() for n in find(table, "td")]
+    assert cells[:4] == ["around", "go round the lake", "16:33", "unres.around.word"]
+    complete = parse(symbolizer("turn left").to_html())
+    assert not find(complete, "table", "unresolved-spans")
+    assert "incomplete" not in find(complete, "h2")[0].text()
+
+
 def test_empty_text_and_no_symbols(symbolizer):
     tree = parse(render_page([symbolizer(""), symbolizer("The lab is on your right")]))
     sections = find(tree, "section", "guidance")

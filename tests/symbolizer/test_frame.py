@@ -166,3 +166,13 @@ def test_dask_cluster_gives_the_single_process_result():
     # the symbolizer is built once per worker process, not per task
     pids = {pid for pid, _ in seen}
     assert len(seen) == 6 and len(set(seen)) == len(pids) <= 2
+
+
+def test_the_frame_says_which_rows_are_complete_and_what_is_unresolved(symbolizer):
+    df = pd.DataFrame({"text": ["turn left then head north", "go straight and take the second left", None]})
+    out = symbolize_frame(df, symbolizer=symbolizer)
+    assert out["complete"].dtype == "bool"
+    assert out["complete"].tolist() == [False, True, False]  # a row in error was not heard: not complete
+    assert [u["kind"] for u in out.iloc[0]["unresolved"]] == ["map"]
+    assert out.iloc[0]["symbols"] == ["L"]
+    assert out.iloc[1]["unresolved"] == [] and out.iloc[2]["unresolved"] == []
