@@ -36,11 +36,14 @@ CONFIDENCE_STEP = 0.1
 
 @dataclass(frozen=True)
 class Instruction:
-    """Guidance as the robot received it: symbols, per-symbol tau_h, and the words (None if not spoken)."""
+    """Guidance as the robot received it: symbols, per-symbol tau_h, the words (None if not spoken), and
+    whether the symbols are the whole route (False when the words hold a motion no symbol says: the
+    Symbolizer's ``Guidance.complete``)."""
 
     symbols: tuple[str, ...]
     tau_h: tuple[float, ...]
     text: str | None = None
+    complete: bool = True
 
 
 @dataclass(frozen=True)
@@ -185,8 +188,8 @@ class Hearing:
             text = _realize(key)
             guidance = _symbolizer(self.trust)(text)
             cached = _store(key, text, guidance) if self.cache else _entry(text, guidance)
-        text, symbols, tau_h = cached
-        return Instruction(symbols[:l_max], tau_h[:l_max], text)
+        text, symbols, tau_h, complete = cached
+        return Instruction(symbols[:l_max], tau_h[:l_max], text, complete)
 
     def prefetch(self, batch: list[Said]) -> int:
         """Realize and symbolize the not yet heard utterances of ``batch`` in one ``Symbolizer.pipe`` call;
@@ -200,7 +203,8 @@ class Hearing:
         return len(keys)
 
 
-_CACHE: dict[tuple, tuple[str, tuple[str, ...], tuple[float, ...]]] = {}
+_Heard = tuple[str, tuple[str, ...], tuple[float, ...], bool]  # text, symbols, tau_h, complete
+_CACHE: dict[tuple, _Heard] = {}
 _CACHE_LIMIT = 500_000
 
 
@@ -230,11 +234,11 @@ def _realize(key: tuple) -> str:
     return realize(list(symbols), plan, seed, trust, where, voice=voice).text
 
 
-def _entry(text: str, guidance) -> tuple[str, tuple[str, ...], tuple[float, ...]]:
-    return text, tuple(guidance.directions), tuple(guidance.confidences)
+def _entry(text: str, guidance) -> _Heard:
+    return text, tuple(guidance.directions), tuple(guidance.confidences), guidance.complete
 
 
-def _store(key: tuple, text: str, guidance) -> tuple[str, tuple[str, ...], tuple[float, ...]]:
+def _store(key: tuple, text: str, guidance) -> _Heard:
     if len(_CACHE) >= _CACHE_LIMIT:  # a bound on memory for very long runs; hits stay the common case
         _CACHE.clear()
     value = _CACHE[key] = _entry(text, guidance)

@@ -332,12 +332,19 @@ class TrustNavEnv(gym.Env):
         )
         heard = self.hearing.hear(said, self.layout.l_max)
         self.symbols, self.tau, self.ptr, self.following_star = heard.symbols, heard.tau_h, 0, False
+        if not heard.complete:  # a motion no symbol says: never a partial route for a whole one; ask again
+            self.drop_guidance()
         info["said"] = {
             "symbols": list(said.symbols),
             "confidence": [round(c, 3) for c in said.confidence],
             "bystander": person.kind + (" swapping L/R" if person.swap else ""),
         }
-        info["heard"] = {"symbols": list(heard.symbols), "tau_h": list(heard.tau_h), "text": heard.text}
+        info["heard"] = {
+            "symbols": list(heard.symbols),
+            "tau_h": list(heard.tau_h),
+            "text": heard.text,
+            "complete": heard.complete,
+        }
 
     def _look_around(self) -> None:
         """D_h and who is at hand: the nearest bystander not asked yet (once asked, a bystander has said what
