@@ -339,8 +339,8 @@ def _unresolved_table(g: Guidance) -> str:
     return (
         '<p class="note">Not complete: these motions gave no symbol, so the symbols are only part of the '
         "route.</p>\n"
-        '<table class="unresolved-spans">\n<tr><th>kind</th><th>text</th><th>span</th><th>rule</th><th>why</th>'
-        "</tr>\n" + rows + "</table>\n"
+        '<table class="unresolved-spans">\n<tr><th>kind</th><th>text</th><th>span</th><th>rule</th>'
+        "<th>why</th></tr>\n" + rows + "</table>\n"
     )
 
 
