@@ -111,7 +111,7 @@ def load(split: str | None = None, path: str | os.PathLike | None = None) -> pan
     """All guidance entries as a DataFrame, one row per entry, one column per field of the format.
 
     ``split`` keeps only ``"train"``, ``"dev"`` or ``"test"``; any other value is a ValueError. A missing
-    optional ``landmarks`` field reads as an empty list. Columns have dtype object, so a null ``tau_h`` or
+    optional ``landmarks`` or ``unresolved`` field reads as an empty list. Columns have dtype object, so a null ``tau_h`` or
     ``leads_to`` is None, as in the file.
     """
     if split is not None and split not in SPLITS:
@@ -122,7 +122,9 @@ def load(split: str | None = None, path: str | os.PathLike | None = None) -> pan
     for entry in iter_entries(path):
         if split is not None and entry.get("split") != split:
             continue
-        rows.append({**entry, "landmarks": entry.get("landmarks", [])})
+        rows.append(
+            {**entry, "landmarks": entry.get("landmarks", []), "unresolved": entry.get("unresolved", [])}
+        )
     # object columns keep the JSON values as they are (None stays None rather than NaN).
     return pd.DataFrame(rows, columns=list(FIELDS), dtype=object)
 

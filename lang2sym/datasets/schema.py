@@ -11,12 +11,15 @@ from typing import Any
 
 from lang2sym.floorplan import HEADINGS, SYMBOLS
 
-# Field order of docs/dataset-format.md; `landmarks` is the only optional field.
+# Field order of docs/dataset-format.md; `landmarks` and `unresolved` are the optional fields.
 FIELDS = (
     "id", "floorplan", "start", "heading", "target", "text", "symbols", "confidence", "tau_h", "cues",
-    "landmarks", "phenomena", "style", "origin", "split", "misleading", "leads_to",
+    "landmarks", "unresolved", "phenomena", "style", "origin", "split", "misleading", "leads_to",
 )  # fmt: skip
-OPTIONAL_FIELDS = frozenset({"landmarks"})
+OPTIONAL_FIELDS = frozenset({"landmarks", "unresolved"})
+#: The kinds of an unresolved span: motions no symbol says (spec section 1, "Unresolved").
+UNRESOLVED_KINDS = ("angle", "map", "floor", "around")
+UNRESOLVED_KEYS = frozenset({"start", "end", "text", "kind"})
 SPLITS = ("train", "dev", "test")
 ORIGINS = ("written", "template")
 STYLES = ("terse", "chatty", "lost", "confident", "spoken", "hedged", "non_native", "asr")
@@ -92,6 +95,7 @@ FIELD_CHECKS: dict[str, Callable[[Any], str | None]] = {
     "tau_h": lambda v: None if v is None or _is_number(v) else f"must be a number or null, got {v!r}",
     "cues": _dict_list,
     "landmarks": _dict_list,
+    "unresolved": _dict_list,
     "phenomena": _list_of(PHENOMENA, unique=True),
     "style": _one_of(STYLES),
     "origin": _one_of(ORIGINS),

@@ -21,7 +21,15 @@ from lang2sym.io.textfile import TextFileError, open_text
 from lang2sym.trust import CONFIDENCE_TOLERANCE, CUE_TYPES, TrustConfig, expected_confidence
 
 from .reading import entry_lines, read_floorplan, resolve
-from .schema import FIELD_CHECKS, ID_PATTERN, OPTIONAL_FIELDS, SPLITS, is_int
+from .schema import (
+    FIELD_CHECKS,
+    ID_PATTERN,
+    OPTIONAL_FIELDS,
+    SPLITS,
+    UNRESOLVED_KEYS,
+    UNRESOLVED_KINDS,
+    is_int,
+)
 
 
 @dataclass(frozen=True)
@@ -110,6 +118,23 @@ def _cue_problems(cue: Any, k: int, text: str | None, n_symbols: int | None) -> 
         if span_a[1] > span_b[0]:
             out.append(f"{name} {b} {span_b} does not come after the {a} {span_a}")
     return out
+
+
+def _unresolved_problems(span: dict, k: int, text: str) -> list[str]:
+    """An unresolved span (a motion no symbol says): exactly start, end, text, kind; a known kind; inside the
+    text, saying what the text says there, not cutting a word."""
+    name = f"unresolved {k}"
+    if set(span) != UNRESOLVED_KEYS:
+        return [f"{name} must have exactly {', '.join(sorted(UNRESOLVED_KEYS))}; has {sorted(span)}"]
+    if span["kind"] not in UNRESOLVED_KINDS:
+        return [f"{name} kind {span['kind']!r} is not one of {', '.join(UNRESOLVED_KINDS)}"]
+    where = [span["start"], span["end"]]
+    if (error := _span_error(where, text, name)) is not None:
+        return [error]
+    if text[where[0] : where[1]] != span["text"]:
+        return [f"{name} text {span['text']!r} differs from text[{where[0]}:{where[1]}]"]
+    error = _cuts_word(where, text, name)
+    return [] if error is None else [error]
 
 
 def _route_problems(entry: dict, plan: FloorPlan, no_direction: bool) -> list[str]:
@@ -235,6 +260,10 @@ def entry_problems(
                 out.append(
                     f"landmark {k} text {mark['text']!r} differs from text[{mark['start']}:{mark['end']}]"
                 )
+
+    if ok["unresolved"] and text is not None:
+        for k, span in enumerate(entry.get("unresolved", [])):
+            out += _unresolved_problems(span, k, text)
 
     if ok["id"] and ok["floorplan"] and ok["origin"]:
         pattern = re.escape(entry["floorplan"]) + ID_PATTERN[entry["origin"]]

@@ -122,9 +122,10 @@ LEXICON_CATEGORIES: Final = {
     "bearing_word": "one-word: bearing, heading: an angle naming a compass heading is a map direction",
     "map_line": "one-word: diagonally, horizontally, upwards: a line on the map or page (unresolved, map)",
     "landmark_side": "one-word: 'of' after a side: 'to the left of the well' is a side of a landmark (map)",
+    "landmark_side_tail": "one-word: between a side and 'of' ('the left-hand side of the fort')",
     "map_up_down": "one-word: up, down: in guidance about a map they are page directions (map)",
     "map_register": "one-word: words that say the guidance is about a map, a page or open country (page, "
-    "inches, north, hill, river): there up/down are directions on the ground or page",
+    "inches, hill, river): there up/down are directions on the ground or page",
     "angle_gap": "one-word: words between a turn verb, an angle and its side ('turn about 45 degrees to the "
     "left')",
     "compass": "one-word: north, south...: a compass direction after a motion verb (unresolved, map)",

@@ -105,6 +105,7 @@ class UnresolvedFinder:
         self.bearing_word = words("bearing_word")
         self.map_line = words("map_line")
         self.landmark_side = words("landmark_side")
+        self.landmark_side_tail = words("landmark_side_tail")
         self.map_register = words("map_register")
         self.verbs = words("unresolved_verb")
         self.article = words("indefinite_article")
@@ -423,12 +424,8 @@ class _Sentence:
             return None  # "go up to the end", "go down till the end of the hall"
         if q < self.n and w[q] in g.level_lead:
             q += 1
-        r = q + 1 if q < self.n and m[q] & DETERMINER else q
-        for s in range(r, min(r + 5, self.n)):
-            if m[s] & _CLAUSE_END:
-                break
-            if m[s] & PATH_NOUN or w[s] in g.page_word:
-                return None  # "go down the hall", "walk up this long corridor": U; "up the page": map
+        if self.along_path(q):
+            return None  # "go down the hall", "walk up this long corridor": U; "up the page": map
         last = p
         if q > p + 1:  # "down to the lobby": the goal belongs to the floor change
             last = q - 1
@@ -438,10 +435,22 @@ class _Sentence:
             return self.span(p - 1, last, "map", w[p], "map_up_down")
         return self.span(p - 1, last, "floor", w[p], "up_down")
 
+    def along_path(self, q: int) -> bool:
+        """Whether a path (or the page) follows at ``q``, within a few words of its clause: "the hall",
+        "this long corridor", "the left side of the corridor", "the page"."""
+        m = self.m
+        r = q + 1 if q < self.n and m[q] & DETERMINER else q
+        for s in range(r, min(r + 5, self.n)):
+            if m[s] & _CLAUSE_END:
+                return False
+            if m[s] & PATH_NOUN or self.w[s] in self.g.page_word:
+                return True
+        return False
+
     def straight_up_down(self, p: int, clause: int) -> Span | None:
         """On a map, "go straight down" is a straight line down the page: a map direction, no ``U``."""
-        if not (self.on_map and p > clause and self.m[p - 1] & STRAIGHT):
-            return None
+        if not (self.on_map and p > clause and self.m[p - 1] & STRAIGHT) or self.along_path(p + 1):
+            return None  # "straight down the main concourse": U
         verb = self.verb_before(p - 1, clause)
         return self.span(verb if verb >= 0 else p - 1, p, "map", self.w[p], "map_up_down")
 
@@ -468,7 +477,7 @@ class _Sentence:
         not the listener's; not "the left side of the corridor" (a path) nor after a copula (a place)."""
         w, m = self.w, self.m
         q = p - 1
-        while q > clause and p - q <= 4 and not m[q] & DIRECTION and w[q] not in self.g.angle_gap:
+        while q > clause and p - q <= 4 and w[q] in self.g.landmark_side_tail:
             q -= 1  # back over "-hand side", "edge"
         if q < clause or not m[q] & DIRECTION:
             return None

@@ -44,6 +44,15 @@ def _duplicate_id(entries: list[dict]) -> None:
 
 # (what is broken, mutation, id of the entry the problem must name, words the message must contain)
 BREAKAGES = [
+    ("unresolved kind", _set(W1, unresolved=[{"start": 0, "end": 1, "text": "x", "kind": "teleport"}]), W1,
+     "unresolved 0 kind 'teleport'"),
+    ("unresolved keys", _set(W1, unresolved=[{"start": 0, "end": 2, "kind": "map"}]), W1,
+     "unresolved 0 must have exactly end, kind, start, text"),
+    ("unresolved outside", _set(W1, unresolved=[{"start": 0, "end": 999, "text": "x", "kind": "map"}]), W1,
+     "unresolved 0 span [0, 999] is not inside the text"),
+    ("unresolved text", _set(W1, unresolved=[{"start": 0, "end": 2, "text": "zz", "kind": "floor"}]), W1,
+     "unresolved 0 text 'zz' differs"),
+    ("unresolved type", _set(W1, unresolved="up the stairs"), W1, "field 'unresolved'"),
     ("missing field", _drop(W1, "style"), W1, "missing field 'style'"),
     ("unknown field", _set(W1, speaker="bob"), W1, "unknown field 'speaker'"),
     ("text type", _set(W1, text=42), W1, "field 'text'"),
@@ -219,3 +228,12 @@ def test_missing_path_is_an_error(tmp_path):
 def test_worked_examples(n, cues, confidence, tau_h):
     assert expected_confidence(n, cues) == confidence
     assert tau_h_of(confidence) == tau_h
+
+
+def test_an_unresolved_span_that_says_what_the_text_says_is_valid(tmp_path):
+    entries = good_entries()
+    entry = by_id(entries, W1)
+    entry["unresolved"] = [
+        {"start": 0, "end": len(entry["text"].split()[0]), "text": entry["text"].split()[0], "kind": "floor"}
+    ]
+    assert ds.validate(write_dataset(tmp_path / "data", entries)) == []
