@@ -484,6 +484,9 @@ class _Sentence:
         verb = self.verb_before(q, clause, 8)
         if verb < 0:
             return None
+        first = q  # the side phrase, from its preposition: "go down the hall to the left of the pictures"
+        while first - 1 > verb and (m[first - 1] & DETERMINER or w[first - 1] in self.g.angle_gap):
+            first -= 1
         last = p
         r = p + 1
         if r < self.n and m[r] & DETERMINER:
@@ -496,7 +499,7 @@ class _Sentence:
             r += 1
         if last == p:
             return None
-        return self.span(verb, last, "map", w[p], "landmark_side")
+        return self.span(first, last, "map", w[p], "landmark_side")
 
     # -- around ----------------------------------------------------------------------------------------
     def around(self, p: int, clause: int) -> Span | None:

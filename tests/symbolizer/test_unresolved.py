@@ -71,12 +71,9 @@ def test_gateway_angles_and_other_degrees_are_not_unresolved(symbolizer, text, s
         ("head diagonally across the hall", [], [("map", "head diagonally")]),
         ("now go horizontally towards your right", [], [("map", "go horizontally towards your right")]),
         # a side of a landmark is not the listener's side
-        ("go to the left of the well", [], [("map", "go to the left of the well")]),
-        (
-            "come out at the right-hand side of the fort",
-            [],
-            [("map", "come out at the right-hand side of the fort")],
-        ),
+        ("go to the left of the well", [], [("map", "to the left of the well")]),
+        ("come out at the right-hand side of the fort", [], [("map", "the right-hand side of the fort")]),
+        ("go down the hall to the right of the pictures", ["U"], [("map", "to the right of the pictures")]),
         # up/down in guidance about a map or open country is a direction there, not a floor change
         ("go down about two inches and then left", ["L"], [("map", "go down")]),
         ("come down from the mountain", [], [("map", "come down")]),
