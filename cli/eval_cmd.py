@@ -132,12 +132,15 @@ def _routes_lines(module: Any, report: Any) -> list[str]:
     lines = [
         f"Routes: {report.total.n} instructions, {len(report.crashes)} crashes, "
         f"{report.texts_per_second:.0f} texts/s (Symbolizer.pipe)",
-        f"{'':<8}  {'n':>4}  {'with symbol':>11}  {'with cue':>8}  cues",
+        f"{'':<8}  {'n':>4}  {'with symbol':>11}  {'unresolved':>10}  {'either':>6}  {'with cue':>8}  cues",
     ]
     for name, c in rows.items():
         cues = ", ".join(f"{k} {v}" for k, v in sorted(c.cues.items()))
-        share = (c.with_symbol / c.n, c.with_cue / c.n) if c.n else (0.0, 0.0)
-        lines.append(f"{name:<8}  {c.n:>4}  {share[0]:>11.3f}  {share[1]:>8.3f}  {cues}")
+        d = c.to_dict()
+        lines.append(
+            f"{name:<8}  {c.n:>4}  {d['with_symbol']:>11.3f}  {d['with_unresolved']:>10.3f}  "
+            f"{d['symbol_or_unresolved']:>6.3f}  {d['with_cue']:>8.3f}  {cues}"
+        )
     lines += [
         f"pause marks: {report.pause_marks}, read as pauses {report.pauses_read:.3f} "
         f"({report.pauses_as_hesitation} hesitations, {report.pauses_short_dropped} too short, dropped)",

@@ -1,8 +1,9 @@
 """Route instructions nobody here wrote (R2R, HCRC Map Task, ARL SCOUT): robustness, not accuracy.
 
-There are no gold labels, so the report counts what the symbolizer does: the share of instructions with at
-least one symbol and with at least one cue, cues by type, crashes (there must be none) and throughput
-(texts per second of :meth:`Symbolizer.pipe`). Two transcription conventions are checked on their own:
+Most lines have no gold labels, so the report counts what the symbolizer does: the share of instructions with
+at least one symbol, with at least one unresolved motion (a motion no symbol says), with either, and with at
+least one cue, cues by type, crashes (there must be none) and throughput (texts per second of
+:meth:`Symbolizer.pipe`). Lines 1-100 of Map Task and SCOUT have blind gold labels: :mod:`.routes_gold`. Two transcription conventions are checked on their own:
 
 - ``<pause 0.56>`` / ``<pause>`` marks (SCOUT) must be read as pauses: a hesitation cue when at least
   ``min_pause_s`` long or of unknown length, otherwise dropped silently; never left in ``fluent_text``;
@@ -45,13 +46,20 @@ class SourceCounts:
     n: int = 0
     with_symbol: int = 0
     with_cue: int = 0
+    with_unresolved: int = 0  # at least one motion no symbol says (the record is not complete)
+    said_something: int = 0  # a symbol or an unresolved motion: the robot acts, or knows to ask again
     cues: Counter = field(default_factory=Counter)
 
     def to_dict(self) -> dict[str, Any]:
+        def share(k: int) -> float:
+            return round(k / self.n, 4) if self.n else 0.0
+
         return {
             "n": self.n,
-            "with_symbol": round(self.with_symbol / self.n, 4) if self.n else 0.0,
-            "with_cue": round(self.with_cue / self.n, 4) if self.n else 0.0,
+            "with_symbol": share(self.with_symbol),
+            "with_cue": share(self.with_cue),
+            "with_unresolved": share(self.with_unresolved),
+            "symbol_or_unresolved": share(self.said_something),
             "cues": dict(sorted(self.cues.items())),
         }
 
@@ -80,6 +88,8 @@ class RoutesReport:
             out.n += counts.n
             out.with_symbol += counts.with_symbol
             out.with_cue += counts.with_cue
+            out.with_unresolved += counts.with_unresolved
+            out.said_something += counts.said_something
             out.cues.update(counts.cues)
         return out
 
@@ -150,6 +160,8 @@ def evaluate(symbolizer, items: list[Item], failures: int = 0, gold: bool = True
             continue
         counts.with_symbol += bool(guidance.symbols)
         counts.with_cue += bool(guidance.cues)
+        counts.with_unresolved += bool(guidance.unresolved)
+        counts.said_something += bool(guidance.symbols or guidance.unresolved)
         counts.cues.update(c.type for c in guidance.cues)
         if not guidance.symbols and len(no_symbol) < failures:
             no_symbol.append({"id": item.id, "problem": "no symbol", "text": item.text})

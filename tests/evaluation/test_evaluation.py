@@ -195,7 +195,10 @@ def test_routes_slice(slice_reports):
     report = slice_reports["routes"]
     total = report.total
     assert total.n == 3 * SLICE and report.crashes == []
-    assert total.with_symbol / total.n >= 0.796 - MARGIN
+    # lowered from 0.796 on purpose: a motion no symbol says (angles, map, floor, around) now gives no symbol
+    # but an unresolved span (spec 2026-12-22), so "a symbol or an unresolved span" is the share to hold
+    assert total.with_symbol / total.n >= 0.644 - MARGIN
+    assert total.said_something / total.n >= 0.940 - MARGIN
     assert report.pause_marks > 0 and report.pauses_read == 1.0
     assert report.cutoffs > 0 and report.cutoffs_read_share >= 1.0 - MARGIN
     assert report.markup_left == 0
