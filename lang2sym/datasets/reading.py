@@ -111,8 +111,8 @@ def load(split: str | None = None, path: str | os.PathLike | None = None) -> pan
     """All guidance entries as a DataFrame, one row per entry, one column per field of the format.
 
     ``split`` keeps only ``"train"``, ``"dev"`` or ``"test"``; any other value is a ValueError. A missing
-    optional ``landmarks`` or ``unresolved`` field reads as an empty list. Columns have dtype object, so a null ``tau_h`` or
-    ``leads_to`` is None, as in the file.
+    optional ``landmarks`` or ``unresolved`` field reads as an empty list. Columns have dtype object, so a
+    null ``tau_h`` or ``leads_to`` is None, as in the file.
     """
     if split is not None and split not in SPLITS:
         raise ValueError(f"unknown split {split!r}; valid splits: {', '.join(SPLITS)}")

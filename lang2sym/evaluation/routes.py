@@ -3,7 +3,8 @@
 Most lines have no gold labels, so the report counts what the symbolizer does: the share of instructions with
 at least one symbol, with at least one unresolved motion (a motion no symbol says), with either, and with at
 least one cue, cues by type, crashes (there must be none) and throughput (texts per second of
-:meth:`Symbolizer.pipe`). Lines 1-100 of Map Task and SCOUT have blind gold labels: :mod:`.routes_gold`. Two transcription conventions are checked on their own:
+:meth:`Symbolizer.pipe`). Lines 1-100 of Map Task and SCOUT have blind gold labels: :mod:`.routes_gold`.
+Two transcription conventions are checked on their own:
 
 - ``<pause 0.56>`` / ``<pause>`` marks (SCOUT) must be read as pauses: a hesitation cue when at least
   ``min_pause_s`` long or of unknown length, otherwise dropped silently; never left in ``fluent_text``;

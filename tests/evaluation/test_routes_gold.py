@@ -1,5 +1,5 @@
-"""``lang2sym eval routes`` on the shipped blind gold (Map Task and SCOUT lines 1-100): the scores, the join of
-Map Task's text from the corpus, and a floor under the figures of docs/evaluation.md.
+"""``lang2sym eval routes`` on the shipped blind gold (Map Task and SCOUT lines 1-100): the scores, the join
+of Map Task's text from the corpus, and a floor under the figures of docs/evaluation.md.
 
 The Map Task text is not in the repository (CC BY-NC-SA): the corpus comes from ``$LANG2SYM_EVAL_DIR`` (see
 tests/eval_corpora.py; CI sets LANG2SYM_REQUIRE_EVAL=1, so a missing corpus fails there).
