@@ -38,6 +38,8 @@ COMPILED = (
     "symbolizer.scan_actions",
     "symbolizer.scan_places",
     "symbolizer.segments",
+    "symbolizer.unresolved",
+    "symbolizer.unresolved_rules",
     "disfluency.base",
     "disfluency.hesitation",
     "disfluency.repair",
