@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 from typing import Any
 
-from lang2sym.jsonl import file_lines, json_objects
+from lang2sym.io.jsonl import file_lines, json_objects
 
 from .corpora import CorpusError
 from .metrics import PRF, span_prf, total

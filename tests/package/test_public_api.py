@@ -33,6 +33,7 @@ PUBLIC = {
         "PRF Span normalize overlaps removed_word_prf removed_words span_prf total words"
     ),
     "lang2sym.evaluation.routes": "CUTOFF DEFAULT Item MARKUP PAUSE RoutesReport SourceCounts evaluate load",
+    "lang2sym.evaluation.routes_gold": "GOLD_FILES GoldCounts GoldLine GoldReport KINDS check_join load_gold score",
     "lang2sym.evaluation.runner": "BATCH Run symbolize_all",
     "lang2sym.floorplan": (
         "ExecutionError FloorPlan FloorPlanError HEADINGS Route SYMBOLS map_to_symbols relative_symbol turn"
@@ -46,14 +47,14 @@ PUBLIC = {
     "lang2sym.io.textfile": "CHUNK TextFile TextFileError open_text",
     "lang2sym.frame": "OUTPUT_COLUMNS cached_symbolizer symbolize_frame symbolize_meta",
     "lang2sym.html_view": "AFFECT_NAMES CSS LEGEND confidence_class number render_page write_page",
-    "lang2sym.guidance": "AudioInfo Cue Guidance Landmark Pause Symbol WordTiming",
+    "lang2sym.guidance": "AudioInfo Cue Guidance Landmark Pause Symbol Unresolved WordTiming",
     "lang2sym.pipeline.api": "MAX_CHARS Symbolizer WorkerPool build_pipeline check_text symbolize",
     "lang2sym.rules.ruleset": "Rule RuleError RuleSet parse_lines read_rules",
     "lang2sym.audio": "AudioError AudioRequest analyze_audio analyze_many",
     # the lazy exports of the package root
     "lang2sym": (
         "Cue FloorPlan Guidance Landmark MAX_CHARS Rule RuleError RuleSet Symbol Symbolizer TrustConfig "
-        "analyze_audio build_pipeline symbolize"
+        "Unresolved analyze_audio build_pipeline symbolize"
     ),
 }
 
