@@ -33,7 +33,9 @@ PUBLIC = {
         "PRF Span normalize overlaps removed_word_prf removed_words span_prf total words"
     ),
     "lang2sym.evaluation.routes": "CUTOFF DEFAULT Item MARKUP PAUSE RoutesReport SourceCounts evaluate load",
-    "lang2sym.evaluation.routes_gold": "GOLD_FILES GoldCounts GoldLine GoldReport KINDS check_join load_gold score",
+    "lang2sym.evaluation.routes_gold": (
+        "GOLD_FILES GoldCounts GoldLine GoldReport KINDS check_join load_gold score"
+    ),
     "lang2sym.evaluation.runner": "BATCH Run symbolize_all",
     "lang2sym.floorplan": (
         "ExecutionError FloorPlan FloorPlanError HEADINGS Route SYMBOLS map_to_symbols relative_symbol turn"
