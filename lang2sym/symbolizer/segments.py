@@ -70,7 +70,6 @@ class Segment:
         )
 
 
-
 @dataclass(frozen=True, slots=True)
 class Phrase:
     """An action phrase: its symbols in execution order and the Doc tokens it spans."""

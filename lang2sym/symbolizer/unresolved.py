@@ -120,8 +120,11 @@ class UnresolvedFinder:
         # guidance about a map, a page or open country ("an inch", "the page", "north", "the river"): there
         # up/down are directions on the ground or page, not floor changes
         on_map = any(word in self.map_register for word in f.norms)
+        masks = f.masks
         for idx in sentences:
-            reader = Sentence(self, idx, f.norms, f.masks, f.heads, on_map)
+            if not any(masks[i] & UNRESOLVED_CUE for i in idx):
+                continue  # nothing to find in this sentence
+            reader = Sentence(self, idx, f.norms, masks, f.heads, on_map)
             for span in reader.spans():
                 out.append(Span(idx[span.first], idx[span.last], span.kind, span.rule, span.why))
         return merge(out)
@@ -178,9 +181,12 @@ class Sentence:
         clause = 0  # where the current clause starts
         for p in range(self.n):
             word = w[p]
-            if self.m[p] & CLAUSE_END and word not in g.transparent and not self.number_and(p, clause):
+            mask = self.m[p]
+            if mask & CLAUSE_END and word not in g.transparent and not self.number_and(p, clause):
                 clause = p + 1
                 continue
+            if not mask & UNRESOLVED_CUE:
+                continue  # every trigger word is an unresolved_cue word (tested)
             found: Span | None = None
             if word in g.angle_unit:
                 found = rules.angle(self, p, clause)

@@ -234,3 +234,15 @@ def test_the_record_and_the_span_group_hold_the_unresolved_spans(symbolizer):
 def test_complete_guidance_says_so(symbolizer):
     record = symbolizer("go straight and take the second left").to_dict()
     assert record["unresolved"] == [] and record["complete"] is True
+
+
+def test_every_trigger_word_is_a_cue_word_of_the_gate(symbolizer):
+    """The finder looks only at words of the category unresolved_cue: a trigger missing there is never read."""
+    lexicon = symbolizer.nlp.get_pipe("lang2sym_symbolizer")._current_worker().lexicon
+    gate = {w for rule in lexicon.rules.category("unresolved_cue") for w in rule.words}
+    triggers = (
+        "angle_unit angle_word compass page_word clockwise floor_adverb floor_way floor_level up_down map_line "
+        "landmark_side around_word around_verb"
+    ).split()
+    missing = {c: sorted(lexicon.words(c) - gate) for c in triggers if lexicon.words(c) - gate}
+    assert missing == {}
