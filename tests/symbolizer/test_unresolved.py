@@ -237,12 +237,13 @@ def test_complete_guidance_says_so(symbolizer):
 
 
 def test_every_trigger_word_is_a_cue_word_of_the_gate(symbolizer):
-    """The finder looks only at words of the category unresolved_cue: a trigger missing there is never read."""
+    """The finder looks only at words of the category unresolved_cue: a trigger missing there is never
+    read."""
     lexicon = symbolizer.nlp.get_pipe("lang2sym_symbolizer")._current_worker().lexicon
     gate = {w for rule in lexicon.rules.category("unresolved_cue") for w in rule.words}
     triggers = (
-        "angle_unit angle_word compass page_word clockwise floor_adverb floor_way floor_level up_down map_line "
-        "landmark_side around_word around_verb"
+        "angle_unit angle_word compass page_word clockwise floor_adverb floor_way floor_level up_down "
+        "map_line landmark_side around_word around_verb"
     ).split()
     missing = {c: sorted(lexicon.words(c) - gate) for c in triggers if lexicon.words(c) - gate}
     assert missing == {}
