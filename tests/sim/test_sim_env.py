@@ -14,7 +14,8 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from lang2sym.floorplan import FloorPlan  # noqa: E402
 from lang2sym.sim import PROFILES, RewardConfig, TrustNavEnv  # noqa: E402
-from lang2sym.sim.bystanders import Bystander  # noqa: E402
+from lang2sym.sim import bystanders as hearing_module  # noqa: E402
+from lang2sym.sim.bystanders import Bystander, Hearing, Said  # noqa: E402
 from lang2sym.sim.spaces import (  # noqa: E402
     N_ACTIONS,
     TAU_FILL,
@@ -337,3 +338,38 @@ def test_bad_arguments_are_clear_errors():
         TrustNavEnv("office", floorplan=PLUS, hops=(9, 9))
     with pytest.raises(ValueError, match="0..49"):
         plus_env().step(50)
+
+
+# -- hearing: an answer that is not complete (a motion no symbol says) is never taken for the whole route --
+SAID = Said(("U", "L"), (1.0, 1.0), ((), ()), 0, "plain")
+
+
+def _speaking(monkeypatch, text: str) -> None:
+    """The bystander says ``text`` (the realizer never says a motion no symbol says; a person may)."""
+    monkeypatch.setattr(hearing_module, "_realize", lambda key: text)
+
+
+def test_hearing_reports_whether_the_route_is_complete(monkeypatch):
+    hearing = Hearing(NOBODY, "symbolizer", cache=False)
+    _speaking(monkeypatch, "go straight and then head north")
+    heard = hearing.hear(SAID, 5)
+    assert heard.symbols == ("U",) and heard.complete is False
+    _speaking(monkeypatch, "go straight and take the first left")
+    heard = hearing.hear(SAID, 5)
+    assert heard.symbols == ("U", "L") and heard.complete is True
+    assert Hearing(NOBODY, "true").hear(SAID, 5).complete is True
+
+
+@pytest.mark.parametrize("text, guided", [("go straight and then head north", False), ("go straight", True)])
+def test_an_incomplete_answer_leaves_the_robot_unguided(monkeypatch, text, guided):
+    env = TrustNavEnv(NOBODY, "paper", "symbolizer", PLUS, start="west", target="north", heading="E")
+    env.reset(seed=0)
+    env.place_bystanders([person(env)])
+    env.hearing.cache = False
+    _speaking(monkeypatch, text)
+    *_, info = env.step(encode_action("I", 0.0))
+    assert info["event"] == "asked"
+    assert info["heard"]["complete"] is guided
+    assert info["heard"]["symbols"] == ["U"]  # what was heard is reported either way
+    assert env.guided is guided  # but only a whole route is followed
+    assert env.layout.decode(env._obs())["symbols"] == (["U"] if guided else [])
