@@ -132,12 +132,15 @@ def _routes_lines(module: Any, report: Any) -> list[str]:
     lines = [
         f"Routes: {report.total.n} instructions, {len(report.crashes)} crashes, "
         f"{report.texts_per_second:.0f} texts/s (Symbolizer.pipe)",
-        f"{'':<8}  {'n':>4}  {'with symbol':>11}  {'with cue':>8}  cues",
+        f"{'':<8}  {'n':>4}  {'with symbol':>11}  {'unresolved':>10}  {'either':>6}  {'with cue':>8}  cues",
     ]
     for name, c in rows.items():
         cues = ", ".join(f"{k} {v}" for k, v in sorted(c.cues.items()))
-        share = (c.with_symbol / c.n, c.with_cue / c.n) if c.n else (0.0, 0.0)
-        lines.append(f"{name:<8}  {c.n:>4}  {share[0]:>11.3f}  {share[1]:>8.3f}  {cues}")
+        d = c.to_dict()
+        lines.append(
+            f"{name:<8}  {c.n:>4}  {d['with_symbol']:>11.3f}  {d['with_unresolved']:>10.3f}  "
+            f"{d['symbol_or_unresolved']:>6.3f}  {d['with_cue']:>8.3f}  {cues}"
+        )
     lines += [
         f"pause marks: {report.pause_marks}, read as pauses {report.pauses_read:.3f} "
         f"({report.pauses_as_hesitation} hesitations, {report.pauses_short_dropped} too short, dropped)",
@@ -149,6 +152,31 @@ def _routes_lines(module: Any, report: Any) -> list[str]:
     ]
     for f in report.failures:
         lines += ["", f"[{f['id']}] {f['problem']}", f"  {f['text']}"]
+    if report.gold is not None:
+        lines += ["", *_gold_lines(report.gold)]
+    return lines
+
+
+def _gold_lines(gold: Any) -> list[str]:
+    """The scores on the blind gold labels (lang2sym.evaluation.routes_gold)."""
+    rows = {**gold.sources, "all": gold.total}
+    lines = [
+        "Blind gold (lines 1-100 of maptask.jsonl and scout.jsonl): symbols and confidence exact on the "
+        "decidable lines with gold symbols; unresolved spans match when of the same kind and overlapping",
+        f"{'':<8}  {'lines':>5}  {'decid.':>6}  {'w/ sym':>6}  {'sym exact':>9}  {'conf exact':>10}  "
+        f"{'complete':>8}  {'unres P':>7}  {'R':>5}  {'F1':>5}",
+    ]
+    for name, c in rows.items():
+        d, u = c.to_dict(), c.span_total
+        lines.append(
+            f"{name:<8}  {c.lines:>5}  {c.decidable:>6}  {c.with_symbols:>6}  {d['symbols_exact']:>9.3f}  "
+            f"{d['confidence_exact']:>10.3f}  {d['complete_agreement']:>8.3f}  {u.precision:>7.3f}  "
+            f"{u.recall:>5.3f}  {u.f1:>5.3f}"
+        )
+    for m in gold.misses:
+        lines += ["", f"[{m['id']}] gold {m['gold']}", f"  ours {m['ours']}"]
+        if "text" in m:
+            lines.append(f"  {m['text']}")
     return lines
 
 

@@ -40,6 +40,8 @@ COMPILED = (
     "symbolizer.scan_places",
     "symbolizer.segments",
     "symbolizer.token_index",
+    "symbolizer.unresolved",
+    "symbolizer.unresolved_rules",
     "disfluency.base",
     "disfluency.hesitation",
     "disfluency.repair",

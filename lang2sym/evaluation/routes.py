@@ -1,8 +1,10 @@
 """Route instructions nobody here wrote (R2R, HCRC Map Task, ARL SCOUT): robustness, not accuracy.
 
-There are no gold labels, so the report counts what the symbolizer does: the share of instructions with at
-least one symbol and with at least one cue, cues by type, crashes (there must be none) and throughput
-(texts per second of :meth:`Symbolizer.pipe`). Two transcription conventions are checked on their own:
+Most lines have no gold labels, so the report counts what the symbolizer does: the share of instructions with
+at least one symbol, with at least one unresolved motion (a motion no symbol says), with either, and with at
+least one cue, cues by type, crashes (there must be none) and throughput (texts per second of
+:meth:`Symbolizer.pipe`). Lines 1-100 of Map Task and SCOUT have blind gold labels: :mod:`.routes_gold`.
+Two transcription conventions are checked on their own:
 
 - ``<pause 0.56>`` / ``<pause>`` marks (SCOUT) must be read as pauses: a hesitation cue when at least
   ``min_pause_s`` long or of unknown length, otherwise dropped silently; never left in ``fluent_text``;
@@ -19,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from .corpora import corpus_files, read_jsonl
+from .routes_gold import GoldReport, load_gold, score
 from .runner import symbolize_all
 
 DEFAULT = "routes"
@@ -44,13 +47,20 @@ class SourceCounts:
     n: int = 0
     with_symbol: int = 0
     with_cue: int = 0
+    with_unresolved: int = 0  # at least one motion no symbol says (the record is not complete)
+    said_something: int = 0  # a symbol or an unresolved motion: the robot acts, or knows to ask again
     cues: Counter = field(default_factory=Counter)
 
     def to_dict(self) -> dict[str, Any]:
+        def share(k: int) -> float:
+            return round(k / self.n, 4) if self.n else 0.0
+
         return {
             "n": self.n,
-            "with_symbol": round(self.with_symbol / self.n, 4) if self.n else 0.0,
-            "with_cue": round(self.with_cue / self.n, 4) if self.n else 0.0,
+            "with_symbol": share(self.with_symbol),
+            "with_cue": share(self.with_cue),
+            "with_unresolved": share(self.with_unresolved),
+            "symbol_or_unresolved": share(self.said_something),
             "cues": dict(sorted(self.cues.items())),
         }
 
@@ -70,6 +80,7 @@ class RoutesReport:
     cutoffs_abandoned: int = 0
     markup_left: int = 0
     failures: list[dict[str, str]] = field(default_factory=list)
+    gold: GoldReport | None = None  # the scores on the lines with blind gold labels (Map Task, SCOUT)
 
     @property
     def total(self) -> SourceCounts:
@@ -78,6 +89,8 @@ class RoutesReport:
             out.n += counts.n
             out.with_symbol += counts.with_symbol
             out.with_cue += counts.with_cue
+            out.with_unresolved += counts.with_unresolved
+            out.said_something += counts.said_something
             out.cues.update(counts.cues)
         return out
 
@@ -112,6 +125,7 @@ class RoutesReport:
             },
             "markup_left_in_fluent_text": self.markup_left,
             "failures": self.failures,
+            "gold": None if self.gold is None else self.gold.to_dict(),
         }
 
 
@@ -124,9 +138,10 @@ def load(path: str | Path | None = None, limit: int | None = None) -> list[Item]
     return items
 
 
-def evaluate(symbolizer, items: list[Item], failures: int = 0) -> RoutesReport:
+def evaluate(symbolizer, items: list[Item], failures: int = 0, gold: bool = True) -> RoutesReport:
     """Run ``symbolizer`` over ``items`` and count; keep up to ``failures`` examples of what went wrong
-    (crashes, misread pauses and cut-offs, markup left in the text) and of instructions without symbols."""
+    (crashes, misread pauses and cut-offs, markup left in the text) and of instructions without symbols.
+    With ``gold``, the items that have a shipped gold label (:mod:`.routes_gold`) are scored against it."""
     report = RoutesReport()
     run = symbolize_all(symbolizer, [item.text for item in items])
     report.texts_per_second = run.texts_per_second
@@ -146,6 +161,8 @@ def evaluate(symbolizer, items: list[Item], failures: int = 0) -> RoutesReport:
             continue
         counts.with_symbol += bool(guidance.symbols)
         counts.with_cue += bool(guidance.cues)
+        counts.with_unresolved += bool(guidance.unresolved)
+        counts.said_something += bool(guidance.symbols or guidance.unresolved)
         counts.cues.update(c.type for c in guidance.cues)
         if not guidance.symbols and len(no_symbol) < failures:
             no_symbol.append({"id": item.id, "problem": "no symbol", "text": item.text})
@@ -175,4 +192,8 @@ def evaluate(symbolizer, items: list[Item], failures: int = 0) -> RoutesReport:
             report.markup_left += 1
             fail(item, "markup left in fluent_text")
     report.failures.extend(no_symbol[: max(0, failures - len(report.failures))])
+    if gold:
+        labels = load_gold()
+        pairs = [(labels[i.id], i.text, g) for i, g in zip(items, run.results, strict=True) if i.id in labels]
+        report.gold = score(pairs, failures) if pairs else None
     return report

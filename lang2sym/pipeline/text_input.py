@@ -14,7 +14,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from ..guidance import Cue, Guidance, Landmark, Symbol
+from ..guidance import Cue, Guidance, Landmark, Symbol, Unresolved
 from ..trust import tau_h
 
 #: Longest part symbolized in one piece (characters). spaCy's Doc and the detectors' features grow with the
@@ -106,11 +106,13 @@ def assemble(prepared: Prepared, results: list[Guidance]) -> Guidance:
     symbols: list[Symbol] = []
     cues: list[Cue] = []
     landmarks: list[Landmark] = []
+    unresolved: list[Unresolved] = []
     for (offset, _), part in zip(prepared.parts, results, strict=True):
         n_symbols, n_cues = len(symbols), len(cues)
         symbols += [_symbol(prepared, s, offset, n_cues) for s in part.symbols]
         cues += [_cue(prepared, c, offset, n_symbols) for c in part.cues]
         landmarks += [_landmark(prepared, lm, offset) for lm in part.landmarks]
+        unresolved += [_unresolved(prepared, u, offset) for u in part.unresolved]
     notes = []
     if prepared.starts is not None:
         notes.append(
@@ -129,6 +131,7 @@ def assemble(prepared: Prepared, results: list[Guidance]) -> Guidance:
         landmarks=tuple(landmarks),
         fluent_text=" ".join(p.fluent_text for p in results if p.fluent_text),
         tau_h=tau_h([s.confidence for s in symbols]),
+        unresolved=tuple(unresolved),
         notes=tuple(notes),
     )
 
@@ -165,3 +168,8 @@ def _cue(prepared: Prepared, c: Cue, offset: int, n_symbols: int) -> Cue:
 def _landmark(prepared: Prepared, lm: Landmark, offset: int) -> Landmark:
     start, end = _given(prepared, lm.start, lm.end, offset)
     return Landmark(prepared.given[start:end], start, end)
+
+
+def _unresolved(prepared: Prepared, u: Unresolved, offset: int) -> Unresolved:
+    start, end = _given(prepared, u.start, u.end, offset)
+    return Unresolved(prepared.given[start:end], start, end, u.kind, u.why, u.rule)

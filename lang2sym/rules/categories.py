@@ -229,6 +229,51 @@ LEXICON_CATEGORIES: Final[dict[str, Category]] = {
         "last phrase"
     ),
     "turn_around_joiner": _word("what may join turn-around phrases that are one D (a comma, 'and')"),
+    # motions the alphabet cannot say (symbolizer/data/unresolved.jsonl): a trigger's value is its why
+    "unresolved_cue": Category(
+        "every word an unresolved motion needs: a text with none of them is not searched"
+    ),
+    "angle_unit": _word("degrees: 'turn 45 degrees' is an angle (unresolved)"),
+    "gateway_angle": _word("the angles that are symbols (90, 180)"),
+    "angle_word": _word("diagonally, angle: an angle with no number (unresolved)"),
+    "bearing_word": _word("bearing, heading: an angle naming a compass heading is a map direction"),
+    "map_line": _word("diagonally, horizontally, upwards: a line on the map or page (unresolved, map)"),
+    "landmark_side": _word("'of' after a side: 'to the left of the well' is a side of a landmark (map)"),
+    "landmark_side_tail": _word("between a side and 'of' ('the left-hand side of the fort')"),
+    "map_up_down": _word("up, down: in guidance about a map they are page directions (map)"),
+    "map_register": _word(
+        "words that say the guidance is about a map, a page or open country (page, inches, hill, river): "
+        "there up/down are directions on the ground or page"
+    ),
+    "angle_gap": _word(
+        "words between a turn verb, an angle and its side ('turn about 45 degrees to the left')"
+    ),
+    "compass": _word("north, south...: a compass direction after a motion verb (unresolved, map)"),
+    "compass_after": _word("words after a compass word that keep it a direction ('north for 50 m')"),
+    "compass_lead": _word("words that may open a clause before its compass word ('then due north')"),
+    "page_word": _word("page, map: 'up the page' is a map direction (unresolved)"),
+    "page_prep": _word("what opens a page direction ('up the page', 'the top of the page')"),
+    "clockwise": _word("clockwise, anticlockwise: a rotation (unresolved, map)"),
+    "clockwise_prefix": _word("what may stand before 'clockwise' as its own token (anti, counter, -)"),
+    "floor_way": _word("stairs, lift, escalator: going up/down them or taking them changes floor"),
+    "floor_level": _word("floor, level, basement: going to one changes floor (unresolved)"),
+    "floor_adverb": _word("upstairs, downstairs after a motion verb change floor (unresolved)"),
+    "floor_verb": _word("take, use, climb: 'take the lift' changes floor"),
+    "up_down": _word("up, down: 'go down' with no hall word after it changes floor (unresolved)"),
+    "up_down_verb": _word("the verbs of 'go up', 'come down' as a floor change"),
+    "up_down_not_after": _word("after up/down these make a phrasal verb ('come up with')"),
+    "not_addressee": _word("subjects that are not the listener ('then it comes up'): no instruction"),
+    "level_lead": _word("what opens a floor as a goal ('to the third floor', 'up a level')"),
+    "level_gap": _word("words between a floor's lead and its noun ('to the third floor')"),
+    "way_gap": _word("words between up/down or 'take' and the stairs or lift ('the main stairs')"),
+    "around_word": _word("round, around after a motion verb: going round something (unresolved)"),
+    "around_verb": _word("circle, loop: going round something (unresolved)"),
+    "around_turn_verb": _word("turn, spin: '(turn) back/all the way around' is D, not going round"),
+    "around_corner": _word(
+        "corner, bend: round one with a side is a turn; round anything else is going round"
+    ),
+    "around_lead": _word("words between a motion verb and round ('go all the way round')"),
+    "unresolved_verb": _word("verbs that open an unresolved motion besides the motion and turn verbs"),
     "clause_word": _word(
         "words that start a clause: a repair's rough copy holds none, and a repair's phrase is sought "
         "within them"
