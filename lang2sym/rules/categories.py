@@ -262,6 +262,7 @@ LEXICON_CATEGORIES: Final[dict[str, Category]] = {
     "up_down": _word("up, down: 'go down' with no hall word after it changes floor (unresolved)"),
     "up_down_verb": _word("the verbs of 'go up', 'come down' as a floor change"),
     "up_down_not_after": _word("after up/down these make a phrasal verb ('come up with')"),
+    "up_down_deictic": _word("there, here: between up/down and an end phrase ('go down there to the end')"),
     "not_addressee": _word("subjects that are not the listener ('then it comes up'): no instruction"),
     "level_lead": _word("what opens a floor as a goal ('to the third floor', 'up a level')"),
     "level_gap": _word("words between a floor's lead and its noun ('to the third floor')"),

@@ -82,6 +82,7 @@ class UnresolvedFinder:
         self.up_down = words("up_down")
         self.up_down_verb = words("up_down_verb")
         self.up_down_not_after = words("up_down_not_after")
+        self.up_down_deictic = words("up_down_deictic")
         self.not_addressee = words("not_addressee")
         self.level_lead = words("level_lead")
         self.level_gap = words("level_gap")

@@ -216,7 +216,8 @@ def bare_up_down(sc: Sentence, p: int) -> Span | None:
     q = p + 1
     if q < sc.n and (m[q] & (STRAIGHT | DIRECTION) or w[q] in g.up_down or w[q] in g.up_down_not_after):
         return None  # "go up straight ahead", "go down left": read as they are; "come up with"
-    if q < sc.n and (sc.h[q] | m[q]) & END and g.lex.match(w, q, "end") is not None:
+    end = q + 1 if q < sc.n and w[q] in g.up_down_deictic else q  # "down there to the very end"
+    if end < sc.n and (sc.h[end] | m[end]) & END and g.lex.match(w, end, "end") is not None:
         return None  # "go up to the end", "go down till the end of the hall"
     if q < sc.n and w[q] in g.level_lead:
         q += 1

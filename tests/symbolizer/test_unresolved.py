@@ -139,6 +139,10 @@ def test_floor_changes_are_unresolved(symbolizer, text, symbols, spans):
         ("the lab is on this floor, go straight", ["U"]),
         ("we just come up with something", []),  # a phrasal verb, no motion
         ("go straight down to the end", ["U*"]),
+        # a pointing word between up/down and an end phrase: still the end, no floor change
+        ("keep going down there to the very end", ["U*"]),
+        ("just head up here to the end and turn right", ["U*", "R"]),
+        ("walk down there until the end of the hall", ["U*"]),
     ],
 )
 def test_hall_words_places_and_phrasal_verbs_are_no_floor_change(symbolizer, text, symbols):
