@@ -62,7 +62,7 @@ class UnresolvedFinder:
     """Finds unresolved motions in the sentences of a Doc; keeps nothing of a Doc between calls."""
 
     def __init__(self, lexicon: Lexicon):
-        self.lex = lexicon
+        self.lexicon = lexicon
         words = lexicon.words
         self.angle_unit = words("angle_unit")
         self.gateway_angle = words("gateway_angle")
@@ -107,7 +107,7 @@ class UnresolvedFinder:
         key = (word, category)
         found = self._rules.get(key)
         if found is None:
-            match = self.lex.match([word], 0, category)
+            match = self.lexicon.match([word], 0, category)
             if match is None:
                 found = (f"unres.{category}", "")
             else:
@@ -158,7 +158,7 @@ def suppress(phrases: list[Phrase], spans: list[Span]) -> list[Phrase]:
 class Sentence:
     """One sentence's words (normalised texts, masks, heads) and the rules that read them."""
 
-    __slots__ = ("g", "w", "m", "h", "n", "on_map")
+    __slots__ = ("grammar", "words", "masks", "heads", "n", "on_map")
 
     def __init__(
         self,
@@ -169,20 +169,20 @@ class Sentence:
         heads: list[int],
         on_map: bool,
     ):
-        self.g = g
+        self.grammar = g
         self.on_map = on_map
-        self.w: list[str] = [norms[i] for i in idx]
-        self.m: list[int] = [masks[i] for i in idx]
-        self.h: list[int] = [heads[i] for i in idx]
+        self.words: list[str] = [norms[i] for i in idx]
+        self.masks: list[int] = [masks[i] for i in idx]
+        self.heads: list[int] = [heads[i] for i in idx]
         self.n = len(idx)
 
     def spans(self) -> list[Span]:
-        g, w = self.g, self.w
+        g, w = self.grammar, self.words
         out: list[Span] = []
         clause = 0  # where the current clause starts
         for p in range(self.n):
             word = w[p]
-            mask = self.m[p]
+            mask = self.masks[p]
             if mask & CLAUSE_END and word not in g.transparent and not self.number_and(p, clause):
                 clause = p + 1
                 continue
@@ -220,40 +220,40 @@ class Sentence:
         return out
 
     def is_verb(self, p: int) -> bool:
-        return bool((self.m[p] | self.h[p]) & VERB) or self.w[p] in self.g.verbs
+        return bool((self.masks[p] | self.heads[p]) & VERB) or self.words[p] in self.grammar.verbs
 
     def verb_before(self, p: int, clause: int, reach: int = VERB_REACH) -> int:
         """The position of the motion verb of the clause at most ``reach`` words before ``p``, or -1; none
         after a copula ("it's north of the lobby" places, it does not move)."""
         for q in range(p - 1, max(clause, p - reach) - 1, -1):
-            if self.m[q] & COPULA:
+            if self.masks[q] & COPULA:
                 return -1
             if self.is_verb(q):
                 return q
         return -1
 
     def copula_in(self, a: int, b: int) -> bool:
-        return any(self.m[q] & COPULA for q in range(a, b))
+        return any(self.masks[q] & COPULA for q in range(a, b))
 
     def span(self, first: int, last: int, kind: str, word: str, category: str) -> Span:
-        rule, why = self.g.rule_of(word, category)
+        rule, why = self.grammar.rule_of(word, category)
         return Span(first, last, kind, rule, why)
 
     def after_verb(self, p: int, clause: int, kind: str, category: str) -> Span | None:
         """A word that is a motion after a motion verb of its clause ("go upstairs", "head diagonally");
         none after a copula ("it's upstairs", "might be upstairs?") or without a verb."""
         verb = self.verb_before(p, clause)
-        return None if verb < 0 else self.span(verb, p, kind, self.w[p], category)
+        return None if verb < 0 else self.span(verb, p, kind, self.words[p], category)
 
     def number_and(self, q: int, clause: int) -> bool:
         """Whether word ``q`` is the "and" inside a number ("a hundred and eighty")."""
         numbers = NUMBER | NUMERIC
         return (
-            self.w[q] == "and"
+            self.words[q] == "and"
             and clause <= q - 1
             and q + 1 < self.n
-            and bool(self.m[q - 1] & numbers)
-            and bool(self.m[q + 1] & numbers)
+            and bool(self.masks[q - 1] & numbers)
+            and bool(self.masks[q + 1] & numbers)
         )
 
     def number(self, a: int, b: int) -> int | None:
@@ -264,16 +264,16 @@ class Sentence:
         total = 0
         q = a
         while q < b:
-            word = self.w[q]
+            word = self.words[q]
             size = 1
             value = 0
-            if self.m[q] & NUMERIC:
+            if self.masks[q] & NUMERIC:
                 value = int(float(word))
             elif word != "and":
-                found = self.g.lex.match(self.w, q, "number")
+                found = self.grammar.lexicon.match(self.words, q, "number")
                 if found is not None:
                     size = found.end - found.start
-                    if not (size == 1 and word in self.g.article):
+                    if not (size == 1 and word in self.grammar.article):
                         value = int(found.rule.value or 0)
             total = max(total, 1) * value if value == 100 else total + value
             q += size
@@ -281,16 +281,16 @@ class Sentence:
 
     def floor_ride(self, a: int, b: int) -> bool:
         """Whether a lift or the stairs are named between ``a`` and ``b`` ("the lift to the third floor")."""
-        return any(self.w[q] in self.g.floor_way for q in range(a, b))
+        return any(self.words[q] in self.grammar.floor_way for q in range(a, b))
 
     def along_path(self, q: int) -> bool:
         """Whether a path (or the page) follows at ``q``, within a few words of its clause: "the hall",
         "this long corridor", "the left side of the corridor", "the page"."""
-        m = self.m
+        m = self.masks
         r = q + 1 if q < self.n and m[q] & DETERMINER else q
         for s in range(r, min(r + 5, self.n)):
             if m[s] & CLAUSE_END:
                 return False
-            if m[s] & PATH_NOUN or self.w[s] in self.g.page_word:
+            if m[s] & PATH_NOUN or self.words[s] in self.grammar.page_word:
                 return True
         return False
