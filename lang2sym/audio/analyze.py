@@ -12,13 +12,14 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 from ..guidance import AudioInfo
-from .align import Heard, align
+from .align import align
 from .assemble import heard_text, to_guidance
 from .pauses import energy, silent_pauses, uncovered_speech
 from .reading import Audio, load_audio
 from .recognize import recognize
 from .transcript import tokenize
-from .types import AudioError, AudioRequest
+from .types import AudioError, AudioRequest, Heard
+from .vad import Activity, activity
 from .words_json import check_fits, read_words
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -83,10 +84,11 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
         raise AudioError(f"{label}: give a transcript or word timings, not both")
     audio = load_audio(request.source, label)
     notes: list[str] = []
-    base, spans, heard, source = _timings(audio, request, label, notes)
+    vad = activity(audio.samples)
+    base, spans, heard, source = _timings(audio, request, label, notes, vad)
     level = energy(audio.samples)
-    if source == "alignment":
-        share = uncovered_speech(level, [(h.start, h.end) for h in heard if h.token is not None])
+    if source == "alignment" and not any("voice activity" in n for n in notes):
+        share = uncovered_speech(vad, [(h.start, h.end) for h in heard if h.token is not None])
         if share > MISMATCH_SHARE:
             notes.append(
                 f"{share:.0%} of the speech lies outside the transcript's words: "
@@ -94,7 +96,7 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
             )
     margin = MARGIN_GIVEN_S if source == "words" else MARGIN_DECODED_S
     min_pause = symbolizer.config.min_pause_s
-    silences = silent_pauses(level, [(h.start, h.end) for h in heard], min_pause, margin)
+    silences = silent_pauses(level, [(h.start, h.end) for h in heard], min_pause, margin, vad)
     text, item_spans, mark_spans = heard_text(base, spans, heard, silences)
     try:
         guidance = symbolizer(text)
@@ -105,7 +107,7 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
 
 
 def _timings(
-    audio: Audio, request: AudioRequest, label: str, notes: list[str]
+    audio: Audio, request: AudioRequest, label: str, notes: list[str], vad: Activity
 ) -> tuple[str, list[tuple[int, int]], list[Heard], str]:
     """(base text, token spans in it, heard items, source) from the best timing source the request has."""
     if request.words is not None:
@@ -118,7 +120,7 @@ def _timings(
             if not isinstance(request.transcript, str):
                 raise AudioError(f"the transcript must be a string, got {type(request.transcript).__name__}")
             tokens = tokenize(request.transcript)
-            heard = align(audio.samples, tokens, notes)
+            heard = align(audio.samples, tokens, notes, vad)
             return request.transcript, [(t.start, t.end) for t in tokens], heard, "alignment"
         heard = recognize(audio.samples)
     except AudioError as exc:

@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass, replace
 
 from ..guidance import AudioInfo, Pause, WordTiming
-from .align import Heard
+from .types import Heard
 
 
 @dataclass(frozen=True)

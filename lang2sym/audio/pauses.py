@@ -1,10 +1,11 @@
-"""Silent pauses: the gaps between heard words, measured on the signal with an adaptive energy threshold.
+"""Silent pauses: the gaps between heard words, measured on the signal.
 
 The word timings say *where* a pause can be (only between two words: leading and trailing silence never
-count); the signal says how long it is. Frame energy (RMS in dB, 25 ms windows every 10 ms) is compared
-with a threshold set per recording between its noise floor and its speech level, so the detector follows
-the recording's SNR instead of a fixed level. Within a gap the longest run of quiet frames is the pause;
-short bursts inside it (a breath, a click, low noise) do not split it, because no word was said there.
+count); the signal says how long it is. A pause is "no speech and no word": the voice-activity model
+(:mod:`.vad`) says where there is no speech, the words say where nothing was said, so breaths, clicks and
+room noise inside a gap do not split it. An adaptive energy threshold (RMS in dB, 25 ms windows every
+10 ms, set per recording between its noise floor and its speech level) is kept for the one case where it
+measurably helps: a wordless gap the model hears as speech, i.e. background talkers (babble).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .reading import RATE
+from .vad import WINDOW_S, Activity
 
 HOP_S = 0.01
 WINDOW_S = 0.025
@@ -23,6 +25,12 @@ THRESHOLD_AT = 0.2
 MIN_ABOVE_FLOOR_DB = 4.0  # never closer to the floor than this: noise frames scatter a dB or two around it
 MIN_RANGE_DB = 6.0  # below this floor-to-speech range the signal gives no usable contrast
 BRIDGE_S = 0.15  # louder bursts up to this long inside a gap do not end the pause
+#: Whether the energy threshold may find a pause in a wordless gap the voice-activity model hears as speech.
+ENERGY_IN_SPEECH = True
+#: How far quiet frames next to the model's pause may move its edges (its windows lag the signal).
+EDGE_S = 0.1
+#: The model still says speech for about a window after speech ends (espeak breaks, the spliced prompts).
+HANGOVER_S = 0.032
 
 
 @dataclass(frozen=True)
@@ -42,12 +50,22 @@ class Energy:
 
 
 def energy(samples: np.ndarray) -> Energy:
-    """Frame RMS levels (numpy only: linear in the length, no JIT to pay)."""
+    """Frame RMS levels: sums of squares over 5 ms blocks, taken a block of samples at a time, so memory stays
+    small and flat on long recordings (numpy only: linear in the length, no JIT to pay)."""
     hop, win = int(HOP_S * RATE), int(WINDOW_S * RATE)
+    half = hop // 2  # 80 samples: both the hop (2 blocks) and the window (5 blocks) are whole blocks
     n = max(1, 1 + (len(samples) - win) // hop)
-    padded = np.pad(samples, (0, max(0, (n - 1) * hop + win - len(samples))))
-    frames = np.lib.stride_tricks.as_strided(padded, (n, win), (padded.strides[0] * hop, padded.strides[0]))
-    db = 10 * np.log10(np.mean(frames.astype(np.float64) ** 2, axis=1) + 1e-12)
+    blocks = np.zeros(2 * n + 3)
+    step = half * 65_536
+    for at in range(0, len(samples), step):
+        part = np.asarray(samples[at : at + step], dtype=np.float64)
+        part = np.pad(part, (0, -len(part) % half))
+        sums = np.square(part).reshape(-1, half).sum(axis=1)
+        k = at // half
+        blocks[k : k + len(sums)] = sums[: max(0, len(blocks) - k)]
+    per = win // half
+    power = sum(blocks[j : j + 2 * n : 2] for j in range(per))[:n] / win
+    db = 10 * np.log10(power + 1e-12)
     floor, speech = np.percentile(db, 10), np.percentile(db, 95)
     threshold = floor + max(MIN_ABOVE_FLOOR_DB, THRESHOLD_AT * (speech - floor))
     return Energy(db, float(threshold), float(floor), float(speech))
@@ -91,16 +109,49 @@ def _bridged_runs(quiet: np.ndarray, bridge: int, gap: tuple[int, int]) -> list[
     return joined
 
 
+def vad_pause(vad: Activity, start: float, end: float, margin: float) -> tuple[float, float] | None:
+    """The longest stretch the voice-activity model calls no speech between a word ending at ``start`` and
+    the next starting at ``end`` (reaching ``margin`` into them), across short bursts inside the gap."""
+    lo = max(0, vad.frame(start - margin))
+    hi = min(len(vad.prob), vad.frame(end + margin) + 1)
+    if hi <= lo:
+        return None
+    quiet = ~vad.speech[lo:hi]
+    gap = (vad.frame(start) - lo, vad.frame(end) - lo)
+    runs = _bridged_runs(quiet, max(1, int(round(BRIDGE_S / WINDOW_S))), gap)
+    if not runs:
+        return None
+    a, b = max(runs, key=lambda r: r[1] - r[0])
+    return vad.time(lo + a) - HANGOVER_S, vad.time(lo + b)
+
+
 def silent_pauses(
     level: Energy,
     times: Sequence[tuple[float, float]],
     min_pause_s: float,
     margin: float,
+    vad: Activity | None = None,
 ) -> list[tuple[int, float, float]]:
-    """``(k, start, end)`` for each gap after heard item ``k`` with a silence of ``min_pause_s`` or more."""
+    """``(k, start, end)`` for each gap after heard item ``k`` with a silence of ``min_pause_s`` or more.
+
+    A silence is "no speech and no word": with ``vad`` it is what the voice-activity model calls no speech
+    inside the gap between two words; where the model hears speech all through a wordless gap of
+    ``min_pause_s`` or more (background talkers), the energy threshold decides (it measurably helps in
+    babble: benchmarks/audio.py). Without ``vad``, energy alone.
+    """
     out = []
     for k in range(len(times) - 1):
-        found = gap_pause(level, times[k][1], times[k + 1][0], margin)
+        found = None
+        if vad is not None:
+            found = vad_pause(vad, times[k][1], times[k + 1][0], margin)
+            quiet = gap_pause(level, times[k][1], times[k + 1][0], margin)
+            if found is not None and quiet is not None and quiet[0] < found[1] and found[0] < quiet[1]:
+                # the model's 32 ms windows lag the signal: quiet frames next to its pause refine the edges
+                found = (max(quiet[0], found[0] - EDGE_S), min(quiet[1], found[1] + EDGE_S))
+            elif found is None and ENERGY_IN_SPEECH and times[k + 1][0] - times[k][1] >= min_pause_s:
+                found = quiet
+        else:
+            found = gap_pause(level, times[k][1], times[k + 1][0], margin)
         if found is None:
             continue
         # the pause lies between the two words' midpoints, whatever the timings said
@@ -111,15 +162,16 @@ def silent_pauses(
     return out
 
 
-def uncovered_speech(level: Energy, words: Sequence[tuple[float, float]]) -> float:
-    """The share of the recording's speech frames (above the threshold) that lie outside all ``words``.
+def uncovered_speech(vad: Activity, words: Sequence[tuple[float, float]]) -> float:
+    """The share of the recording's speech windows (voice activity) that lie outside all ``words``.
 
     A transcript that is not the recording's still aligns now and then (the decoder stretches its words
-    and hides the rest in silence and filler models), but then much of the speech is in no word.
+    and hides the rest in silence and filler models), but then much of the speech is in no word. Breaths
+    and noise are no speech to the model, so they do not count against a right transcript.
     """
-    loud = level.db > level.threshold
+    loud = vad.speech
     covered = np.zeros(len(loud), dtype=bool)
     for start, end in words:
-        covered[max(0, level.frame(start)) : max(0, level.frame(end))] = True
+        covered[max(0, vad.frame(start)) : max(0, int(np.ceil(end / WINDOW_S)))] = True
     total = int(loud.sum())
     return float((loud & ~covered).sum()) / total if total else 0.0

@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from . import sphinx
-from .align import Heard
+from .types import Heard
 
 
 @lru_cache(maxsize=1)

@@ -39,3 +39,13 @@ class AudioRequest:
         if isinstance(self.source, str | Path):
             return str(self.source)
         return "<samples>"
+
+
+@dataclass(frozen=True)
+class Heard:
+    """A word or filler heard at ``start``-``end``; ``token`` is its transcript token (None: inserted)."""
+
+    word: str
+    start: float
+    end: float
+    token: int | None

@@ -95,7 +95,7 @@ def test_clean_synthetic_speech_aligns_in_the_first_pass(tmp_path):
     decoder = sphinx.aligner(True)
     for words in spoken:
         sphinx.dictionary_words(decoder, words, [])
-    words = _grammar_pass(decoder, samples, spoken)
+    words = _grammar_pass(decoder, samples, [[w] for w in spoken])
     assert _matches(words, [w for ws in spoken for w in ws])
 
 
@@ -124,7 +124,7 @@ def test_a_wrong_transcript_is_refused_or_noted(tmp_path):
 def test_grammar_has_filler_slots_except_next_to_a_written_filler():
     from lang2sym.audio.align import grammar
 
-    arcs = grammar([("go",), ("left",), ("um",), ("then",), ("right",)])
+    arcs = grammar([[("go",)], [("left",)], [("um",)], [("then",)], [("right",)]])
     choices = {a[0]: sorted(b[3] for b in arcs if b[0] == a[0] and len(b) == 4) for a in arcs}
     # states: 0 slot, 1 go, 2 slot, 3 left, 4 (no slot), 5 um, 6 (no slot), 7 then, 8 slot, 9 right, 10 slot
     slot = sorted(sphinx.GRAMMAR_FILLERS)
@@ -134,6 +134,21 @@ def test_grammar_has_filler_slots_except_next_to_a_written_filler():
     }
     assert arcs[-1][1] == 11
     assert all(sum(a[2] for a in arcs if a[0] == s) == pytest.approx(1.0) for s in range(11))
+
+
+def test_grammar_offers_each_reading_of_a_number():
+    """ "500" is one of "five hundred" / "five zero zero" / "five oh oh": branches that meet again."""
+    from lang2sym.audio.align import grammar
+    from lang2sym.audio.transcript import tokenize
+
+    (room, number) = tokenize("room 500")
+    assert number.readings[0] == ("five", "hundred") and ("five", "zero", "zero") in number.readings
+    arcs = grammar([list(room.readings), list(number.readings)])
+    branch = [a for a in arcs if len(a) == 4 and a[3] == "five"]
+    assert len(branch) == 3 and len({a[0] for a in branch}) == 1
+    ends = {a[1] for a in arcs if len(a) == 4 and a[3] in ("hundred", "zero", "oh") and a[1] == 4}
+    assert ends == {4}  # every reading ends in the same state, before the last filler slot
+    assert arcs[-1][1] == max(max(a[0], a[1]) for a in arcs)
 
 
 def test_recognizer_dictionary_is_the_model_vocabulary():
