@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .reading import RATE
-from .vad import WINDOW_S, Activity
+from .vad import WINDOW_S as VAD_WINDOW_S
+from .vad import Activity
 
 HOP_S = 0.01
 WINDOW_S = 0.025
@@ -118,7 +119,7 @@ def vad_pause(vad: Activity, start: float, end: float, margin: float) -> tuple[f
         return None
     quiet = ~vad.speech[lo:hi]
     gap = (vad.frame(start) - lo, vad.frame(end) - lo)
-    runs = _bridged_runs(quiet, max(1, int(round(BRIDGE_S / WINDOW_S))), gap)
+    runs = _bridged_runs(quiet, max(1, int(round(BRIDGE_S / VAD_WINDOW_S))), gap)
     if not runs:
         return None
     a, b = max(runs, key=lambda r: r[1] - r[0])
@@ -172,6 +173,6 @@ def uncovered_speech(vad: Activity, words: Sequence[tuple[float, float]]) -> flo
     loud = vad.speech
     covered = np.zeros(len(loud), dtype=bool)
     for start, end in words:
-        covered[max(0, vad.frame(start)) : max(0, int(np.ceil(end / WINDOW_S)))] = True
+        covered[max(0, vad.frame(start)) : max(0, int(np.ceil(end / VAD_WINDOW_S)))] = True
     total = int(loud.sum())
     return float((loud & ~covered).sum()) / total if total else 0.0
