@@ -30,6 +30,9 @@ BRIDGE_S = 0.15  # louder bursts up to this long inside a gap do not end the pau
 ENERGY_IN_SPEECH = True
 #: How far quiet frames next to the model's pause may move its edges (its windows lag the signal).
 EDGE_S = 0.1
+#: How far (s) the model's pause may reach into the aligned neighbour words: it hears no speech inside a
+#: word's closures, so it can correct an aligner that lets a word run on into the gap.
+VAD_MARGIN_S = 0.25
 #: The model still says speech for about a window after speech ends (espeak breaks, the spliced prompts).
 HANGOVER_S = 0.032
 
@@ -144,7 +147,7 @@ def silent_pauses(
     for k in range(len(times) - 1):
         found = None
         if vad is not None:
-            found = vad_pause(vad, times[k][1], times[k + 1][0], margin)
+            found = vad_pause(vad, times[k][1], times[k + 1][0], max(margin, VAD_MARGIN_S))
             quiet = gap_pause(level, times[k][1], times[k + 1][0], margin)
             if found is not None and quiet is not None and quiet[0] < found[1] and found[0] < quiet[1]:
                 # the model's 32 ms windows lag the signal: quiet frames next to its pause refine the edges
