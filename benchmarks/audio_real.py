@@ -179,7 +179,8 @@ def own_transcripts(n: int) -> None:
         fillers += sum(p.kind == "filled" for p in g.audio.pauses)
         notes += any("this recording's" in note for note in g.audio.notes)
     print(
-        f"{len(items)} unspliced prompts with their own transcripts: {fillers / len(items):.2f} false fillers "
+        f"{len(items)} unspliced prompts with their own transcripts: {fillers / len(items):.2f} false"
+        " fillers "
         f"per file, {notes} false mismatch notes, {refused} refused"
     )
 

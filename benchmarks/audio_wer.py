@@ -120,7 +120,7 @@ def general_decoder():
 
 
 def wer(sets: dict[str, list], lm_lines: set[str]) -> None:
-    domain = lambda samples: [h.word for h in recognize(samples)]  # noqa: E731
+    domain = lambda samples: [h.word for h in recognize(samples).heard]  # noqa: E731
     print(f"recognition WER (espeak-ng at 30 dB SNR; LM from seeds 0..{SENTENCES - 1}; {load()}):")
     results = {}
     for name, items in sets.items():

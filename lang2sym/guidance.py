@@ -162,25 +162,46 @@ class WordTiming:
     """One word heard in the audio, ``start``/``end`` in seconds.
 
     ``span`` is the word's character span in :attr:`Guidance.text` (None until the heard text is built).
+    ``confidence`` (recognition only): 1.0 when a general-English decoder heard the word too, else how much
+    better it fits the sounds than that decoder's words (see :mod:`lang2sym.audio.recognize`). ``score``
+    and ``lm_score`` are the decoder's acoustic and language-model log scores (internal, not written out).
     """
 
     word: str
     start: float
     end: float
     span: tuple[int, int] | None = None
+    confidence: float | None = None
+    score: float | None = None
+    lm_score: float | None = None
 
-    def __init__(self, word: str, start: float, end: float, span: tuple[int, int] | None = None) -> None:
+    def __init__(
+        self,
+        word: str,
+        start: float,
+        end: float,
+        span: tuple[int, int] | None = None,
+        confidence: float | None = None,
+        score: float | None = None,
+        lm_score: float | None = None,
+    ) -> None:
         # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "word", word)
         object.__setattr__(self, "start", start)
         object.__setattr__(self, "end", end)
         object.__setattr__(self, "span", span)
+        object.__setattr__(self, "confidence", confidence)
+        object.__setattr__(self, "score", score)
+        object.__setattr__(self, "lm_score", lm_score)
 
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"word": self.word, "start": round(self.start, 3), "end": round(self.end, 3)}
+        out: dict[str, Any] = {"word": self.word, "start": round(self.start, 3), "end": round(self.end, 3)}
+        if self.confidence is not None:
+            out["confidence"] = round(self.confidence, 3)
+        return out
 
 
 @dataclass(frozen=True)
@@ -233,6 +254,11 @@ class AudioInfo:
     pauses: tuple[Pause, ...] = ()
     notes: tuple[str, ...] = ()
     name: str = ""
+    #: Recognition only: the utterance's confidence (mean of its words').
+    confidence: float | None = None
+    #: False when part of what was said is not in the symbols: out-of-domain speech, or words too unclear
+    #: to give a symbol (the notes say which). At merge this joins ``Guidance.complete``.
+    complete: bool = True
 
     def __init__(
         self,
@@ -243,6 +269,8 @@ class AudioInfo:
         pauses: tuple[Pause, ...] = (),
         notes: tuple[str, ...] = (),
         name: str = "",
+        confidence: float | None = None,
+        complete: bool = True,
     ) -> None:
         # written out for the compiled engine: see lang2sym/frozen.py
         object.__setattr__(self, "duration_s", duration_s)
@@ -252,6 +280,8 @@ class AudioInfo:
         object.__setattr__(self, "pauses", pauses)
         object.__setattr__(self, "notes", notes)
         object.__setattr__(self, "name", name)
+        object.__setattr__(self, "confidence", confidence)
+        object.__setattr__(self, "complete", complete)
 
     def __reduce__(self) -> tuple:
         return reduce_frozen(self)
@@ -264,6 +294,9 @@ class AudioInfo:
             "words": [w.to_dict() for w in self.words],
             "pauses": [p.to_dict() for p in self.pauses],
         }
+        if self.confidence is not None:
+            out["confidence"] = round(self.confidence, 3)
+        out["complete"] = self.complete
         if self.notes:
             out["notes"] = list(self.notes)
         return out

@@ -8,6 +8,7 @@ transcript, or recognition with the route-guidance language model. Pauses are me
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+from dataclasses import replace
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
@@ -16,7 +17,14 @@ from .align import align
 from .assemble import heard_text, to_guidance
 from .pauses import energy, silent_pauses, uncovered_speech
 from .reading import Audio, load_audio
-from .recognize import recognize
+from .recognize import (
+    IN_DOMAIN_AT,
+    UNCLEAR,
+    recognition_notes,
+    recognize,
+    unclear_words,
+    utterance_confidence,
+)
 from .transcript import tokenize
 from .types import AudioError, AudioRequest, Heard
 from .vad import Activity, activity
@@ -85,7 +93,7 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
     audio = load_audio(request.source, label)
     notes: list[str] = []
     vad = activity(audio.samples)
-    base, spans, heard, source = _timings(audio, request, label, notes, vad)
+    base, spans, heard, source, fit = _timings(audio, request, label, notes, vad)
     level = energy(audio.samples)
     if source == "alignment" and not any("voice activity" in n for n in notes):
         share = uncovered_speech(vad, [(h.start, h.end) for h in heard if h.token is not None])
@@ -98,35 +106,81 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
     min_pause = symbolizer.config.min_pause_s
     silences = silent_pauses(level, [(h.start, h.end) for h in heard], min_pause, margin, vad)
     text, item_spans, mark_spans = heard_text(base, spans, heard, silences)
+    guidance = _symbolize(symbolizer, text, label)
+    confidence, complete = None, True
+    notes += signal_notes(audio)
+    if source == "recognition":
+        confidence = utterance_confidence(heard)
+        unclear = unclear_words(guidance.symbols, heard, item_spans, fit >= IN_DOMAIN_AT)
+        notes += recognition_notes(heard, unclear, fit)
+        complete = fit >= IN_DOMAIN_AT and not unclear
+        if unclear:  # those words give no symbol: symbolize again without them
+            heard = [replace(h, word=UNCLEAR) if k in unclear else h for k, h in enumerate(heard)]
+            base, spans = _joined([h.word for h in heard])
+            text, item_spans, mark_spans = heard_text(base, spans, heard, silences)
+            guidance = _symbolize(symbolizer, text, label)
+    info = AudioInfo(
+        audio.duration_s,
+        audio.sample_rate,
+        source,
+        notes=tuple(notes),
+        name=label,
+        confidence=confidence,
+        complete=complete,
+    )
+    return to_guidance(guidance, heard, item_spans, silences, mark_spans, info)
+
+
+def _symbolize(symbolizer: Symbolizer, text: str, label: str) -> Guidance:
     try:
-        guidance = symbolizer(text)
+        return symbolizer(text)
     except (TypeError, ValueError) as exc:
         raise AudioError(f"{label}: {exc}") from None
-    info = AudioInfo(audio.duration_s, audio.sample_rate, source, notes=tuple(notes), name=label)
-    return to_guidance(guidance, heard, item_spans, silences, mark_spans, info)
+
+
+#: A recording with more than this share of its samples within 1% of its peak is clipped (a clean one has
+#: a handful of samples there; x4 gain into full scale puts 1-2% there).
+CLIPPED_SHARE = 0.002
+
+
+def signal_notes(audio: Audio) -> list[str]:
+    """Notes on recordings whose words are less reliable: clipped, or telephone band (8 kHz)."""
+    notes = []
+    if audio.at_peak > CLIPPED_SHARE:
+        notes.append(
+            f"the recording is clipped ({audio.at_peak:.1%} of its samples at the peak): words and pauses "
+            "are less reliable"
+        )
+    if audio.sample_rate < 11_025:
+        notes.append(
+            f"the recording is {audio.sample_rate} Hz (telephone band): the acoustic model is for 16 kHz, so "
+            "words are less reliable"
+        )
+    return notes
 
 
 def _timings(
     audio: Audio, request: AudioRequest, label: str, notes: list[str], vad: Activity
-) -> tuple[str, list[tuple[int, int]], list[Heard], str]:
-    """(base text, token spans in it, heard items, source) from the best timing source the request has."""
+) -> tuple[str, list[tuple[int, int]], list[Heard], str, float]:
+    """(base text, token spans in it, heard items, source, route-LM fit: recognition only) from the best
+    timing source the request has."""
     if request.words is not None:
         timings = read_words(request.words, label)
         check_fits(timings, audio.duration_s, label)
         base, spans = _joined([w.word for w in timings])
-        return base, spans, [Heard(w.word, w.start, w.end, k) for k, w in enumerate(timings)], "words"
+        return base, spans, [Heard(w.word, w.start, w.end, k) for k, w in enumerate(timings)], "words", 0.0
     try:
         if request.transcript is not None:
             if not isinstance(request.transcript, str):
                 raise AudioError(f"the transcript must be a string, got {type(request.transcript).__name__}")
             tokens = tokenize(request.transcript)
             heard = align(audio.samples, tokens, notes, vad)
-            return request.transcript, [(t.start, t.end) for t in tokens], heard, "alignment"
-        heard = recognize(audio.samples)
+            return request.transcript, [(t.start, t.end) for t in tokens], heard, "alignment", 0.0
+        recognition = recognize(audio.samples)
     except AudioError as exc:
         raise AudioError(f"{label}: {exc}") from None
-    base, spans = _joined([h.word for h in heard])
-    return base, spans, heard, "recognition"
+    base, spans = _joined([h.word for h in recognition.heard])
+    return base, spans, recognition.heard, "recognition", recognition.domain_fit
 
 
 def _joined(words: list[str]) -> tuple[str, list[tuple[int, int]]]:

@@ -99,7 +99,8 @@ def to_guidance(
     """``guidance`` (the symbolizer's result on the heard text) with audio cues and ``audio`` filled in."""
     text = guidance.text
     words = tuple(
-        WordTiming(text[a:b], h.start, h.end, (a, b)) for h, (a, b) in zip(heard, item_spans, strict=True)
+        WordTiming(text[a:b], h.start, h.end, (a, b), h.confidence)
+        for h, (a, b) in zip(heard, item_spans, strict=True)
     )
     cues = list(guidance.cues)
     starts = _hesitation_starts(cues)

@@ -11,7 +11,7 @@ measurably helps: a wordless gap the model hears as speech, i.e. background talk
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -30,6 +30,7 @@ BRIDGE_S = 0.15  # louder bursts up to this long inside a gap do not end the pau
 ENERGY_IN_SPEECH = True
 #: How far quiet frames next to the model's pause may move its edges (its windows lag the signal).
 EDGE_S = 0.1
+ABRUPT_DB = 6.5
 #: How far (s) the model's pause may reach into the aligned neighbour words: it hears no speech inside a
 #: word's closures, so it can correct an aligner that lets a word run on into the gap.
 VAD_MARGIN_S = 0.25
@@ -113,6 +114,19 @@ def _bridged_runs(quiet: np.ndarray, bridge: int, gap: tuple[int, int]) -> list[
     return joined
 
 
+def at_floor(level: Energy) -> Energy:
+    """``level`` with its threshold at the noise floor (plus :data:`MIN_ABOVE_FLOOR_DB`)."""
+    return replace(level, threshold=min(level.threshold, level.floor + MIN_ABOVE_FLOOR_DB))
+
+
+def _abrupt(level: Energy, t: float) -> bool:
+    """Whether the sound stops abruptly at ``t`` (20 ms before it, still :data:`ABRUPT_DB` over the floor):
+    a cut (synthetic speech, a splice) the model's windows lag, not a soft ending fading into the noise,
+    whose end the model places better than the floor does."""
+    frame = level.frame(t) - 2
+    return 0 <= frame < len(level.db) and level.db[frame] >= level.floor + ABRUPT_DB
+
+
 def vad_pause(vad: Activity, start: float, end: float, margin: float) -> tuple[float, float] | None:
     """The longest stretch the voice-activity model calls no speech between a word ending at ``start`` and
     the next starting at ``end`` (reaching ``margin`` into them), across short bursts inside the gap."""
@@ -149,9 +163,12 @@ def silent_pauses(
         if vad is not None:
             found = vad_pause(vad, times[k][1], times[k + 1][0], max(margin, VAD_MARGIN_S))
             quiet = gap_pause(level, times[k][1], times[k + 1][0], margin)
-            if found is not None and quiet is not None and quiet[0] < found[1] and found[0] < quiet[1]:
-                # the model's 32 ms windows lag the signal: quiet frames next to its pause refine the edges
-                found = (max(quiet[0], found[0] - EDGE_S), min(quiet[1], found[1] + EDGE_S))
+            floor = gap_pause(at_floor(level), times[k][1], times[k + 1][0], max(margin, VAD_MARGIN_S))
+            if found is not None and floor is not None and floor[0] < found[1] and found[0] < floor[1]:
+                # the model's 32 ms windows lag the signal: frames at the noise floor next to its pause
+                # refine the edges (not merely quiet ones: a soft word ending in noise is quiet)
+                start = max(floor[0], found[0] - EDGE_S) if _abrupt(level, floor[0]) else found[0]
+                found = (start, min(floor[1], found[1] + EDGE_S))
             elif found is None and ENERGY_IN_SPEECH and times[k + 1][0] - times[k][1] >= min_pause_s:
                 found = quiet
         else:

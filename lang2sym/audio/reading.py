@@ -34,6 +34,8 @@ class Audio:
     samples: np.ndarray
     sample_rate: int
     name: str
+    #: The share of the input's samples (before resampling) within 1% of its peak: clipping shows here.
+    at_peak: float = 0.0
 
     @property
     def duration_s(self) -> float:
@@ -53,7 +55,10 @@ def load_audio(source: Any, name: str | None = None) -> Audio:
             f"{name or '<input>'}: audio must be a file path or a (samples, sample_rate) pair, "
             f"got {type(source).__name__}"
         )
-    return Audio(_to_16k(_check(samples, rate, label), rate), rate, label)
+    mono = _check(samples, rate, label)
+    magnitude = np.abs(mono)
+    at_peak = float(np.mean(magnitude >= 0.99 * magnitude.max()))
+    return Audio(_to_16k(mono, rate), rate, label, at_peak)
 
 
 def _read_file(path: Path, label: str) -> tuple[np.ndarray, int]:
@@ -117,6 +122,10 @@ def _check(samples: np.ndarray, rate: int, label: str) -> np.ndarray:
         bad = int((~np.isfinite(samples)).any(axis=1).sum())
         raise AudioError(f"{label}: {bad} samples are NaN or infinite; the file is corrupt")
     mono = samples.mean(axis=1) if samples.shape[1] > 1 else samples[:, 0]
+    if samples.shape[1] > 1:  # channels out of phase cancel in the mix: then the loudest channel alone
+        power = np.mean(np.square(samples, dtype=np.float64), axis=0)
+        if np.mean(np.square(mono, dtype=np.float64)) < 0.25 * float(power.max()):
+            mono = samples[:, int(np.argmax(power))]
     seconds = len(mono) / rate
     if seconds < MIN_SECONDS:
         raise AudioError(f"{label}: is {seconds:.3f} s long; at least {MIN_SECONDS} s is needed")

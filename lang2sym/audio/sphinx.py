@@ -7,6 +7,7 @@ first met (building a decoder on the whole dictionary would cost 0.1 s of every 
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from functools import lru_cache
@@ -88,8 +89,9 @@ def pcm16(samples: np.ndarray) -> bytes:
     return (np.clip(samples + noise, -1.0, 1.0) * 32767).astype("<i2").tobytes()
 
 
-def decode(decoder, samples: np.ndarray) -> list[WordTiming] | None:
-    """Run the decoder's active search over the whole utterance; the words (fillers kept), or None."""
+def decode(decoder, samples: np.ndarray, scores: bool = False) -> list[WordTiming] | None:
+    """Run the decoder's active search over the whole utterance; the words (fillers kept), or None.
+    ``scores``: each word's acoustic log-likelihood in ``score``."""
     decoder.start_utt()
     decoder.process_raw(pcm16(samples), full_utt=True)
     decoder.end_utt()
@@ -100,7 +102,10 @@ def decode(decoder, samples: np.ndarray) -> list[WordTiming] | None:
         if seg.word in _NON_WORDS:
             continue
         word = _ALT.sub("", seg.word)
-        out.append(WordTiming(word, seg.start_frame * FRAME_S, (seg.end_frame + 1) * FRAME_S))
+        score = math.log(max(seg.ascore, 1e-300)) if scores else None
+        lm = math.log(max(seg.lscore, 1e-300)) if scores else None
+        start, end = seg.start_frame * FRAME_S, (seg.end_frame + 1) * FRAME_S
+        out.append(WordTiming(word, start, end, score=score, lm_score=lm))
     return out
 
 

@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 
 _MARKUP = r"<[^<>]*>|\[[^\[\]]*\]"
-_WORD = r"[^\W_]+(?:['\u2019\-][^\W_]+)*"
+_WORD = r"\d+\.\d+(?![\w.])|[^\W_]+(?:['\u2019\-][^\W_]+)*"
 _SYMBOLS = {"&": ("and",), "%": ("percent",), "+": ("plus",), "@": ("at",), "#": ("number",)}
 _TOKEN = re.compile(rf"(?P<markup>{_MARKUP})|(?P<word>{_WORD})|(?P<symbol>[&%+@#])")
 
@@ -72,6 +72,9 @@ def readings(word: str) -> tuple[tuple[str, ...], ...]:
     if ordinal:
         said = number_words(int(ordinal.group(1)))
         return ((*said[:-1], ordinal_word(said[-1])),)
+    whole, point, fraction = word.partition(".")
+    if point and whole.isdigit() and fraction.isdigit():  # "28.8": "twenty eight point eight"
+        return tuple(r + ("point",) + tuple(ONES[int(d)] for d in fraction) for r in readings(whole))
     if not word.isdigit():
         return ((word,),)
     n = int(word)

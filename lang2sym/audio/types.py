@@ -49,3 +49,4 @@ class Heard:
     start: float
     end: float
     token: int | None
+    confidence: float | None = None  # recognition only: see :mod:`.recognize`

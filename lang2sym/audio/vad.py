@@ -26,6 +26,7 @@ class Activity:
     """Speech probability per window; window ``i`` covers ``i * WINDOW_S`` to ``(i + 1) * WINDOW_S``."""
 
     prob: np.ndarray
+    duration_s: float = float("inf")
 
     @property
     def speech(self) -> np.ndarray:
@@ -42,7 +43,7 @@ class Activity:
         edges = np.flatnonzero(np.diff(np.r_[0, self.speech.astype(np.int8), 0]))
         out: list[tuple[float, float]] = []
         for a, b in zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True):
-            start, end = self.time(a), self.time(b)
+            start, end = self.time(a), min(self.time(b), self.duration_s)
             if out and start - out[-1][1] < min_gap_s:
                 out[-1] = (out[-1][0], end)
             else:
@@ -79,4 +80,4 @@ def activity(samples: np.ndarray) -> Activity:
         buf[: len(part)] = part
         buf[len(part) :] = 0.0
         prob[i] = vad.process(view)
-    return Activity(prob)
+    return Activity(prob, len(x) / RATE)
