@@ -10,7 +10,8 @@ package lang2sym uses, same model family) and webrtcvad (mode 3), when installed
 for this benchmark): a pause is an interior run of no speech of 0.5 s or more. Also: refusals (an
 AudioError) and fallbacks (a note saying timings came from voice activity), the median onset error of
 matched pauses, how often 0.44 s gaps are reported as pauses and 0.53 s gaps found; then unspliced
-prompts with their own transcripts: false fillers per file and false mismatch notes.
+prompts with their own transcripts: false fillers per file and false mismatch notes; then recognition
+without a transcript with and without the confidences (see recognition()).
 """
 
 from __future__ import annotations
@@ -185,15 +186,58 @@ def own_transcripts(n: int) -> None:
     )
 
 
+def recognition(n_prompts: int, n_route: int) -> None:
+    """Recognition without a transcript, with the confidences and (in the same run) without them: direction
+    symbols per file on prompts with no route talk (all invented), and symbols kept on espeak-ng realizer
+    sentences (capped at the text's own count)."""
+    import subprocess
+    import tempfile
+
+    import lang2sym.audio.recognize as rec
+    from lang2sym import symbolize
+    from lang2sym.audio.domain_lm import realizer_sentence
+
+    prompts = unspliced(n_prompts)
+    with tempfile.TemporaryDirectory() as folder:
+        route = []
+        for seed in range(n_route):
+            path = Path(folder) / f"{seed}.wav"
+            text = realizer_sentence(10_000_000 + seed)
+            subprocess.run(["espeak-ng", "-v", ("en-us", "en")[seed % 2], "-w", str(path), text], check=True)
+            route.append((path.read_bytes(), len(symbolize(text).symbols)))
+        for label, off in (("without confidences", True), ("with confidences (now)", False)):
+            saved = rec.IN_DOMAIN_AT, rec.WORD_AT
+            if off:
+                rec.IN_DOMAIN_AT, rec.WORD_AT = -1e9, 0.0
+            try:
+                invented = sum(len(analyze_audio((i.samples, RATE)).symbols) for i in prompts)
+                kept = total = 0
+                for k, (data, truth) in enumerate(route):
+                    path = Path(folder) / f"r{k}.wav"
+                    path.write_bytes(data)
+                    kept += min(len(analyze_audio(path).symbols), truth)
+                    total += truth
+            finally:
+                rec.IN_DOMAIN_AT, rec.WORD_AT = saved
+            print(
+                f"recognition {label}: {invented / len(prompts):.3f} invented direction symbols per file on "
+                f"{len(prompts)} prompts without route talk; {kept} of {total} symbols kept on {n_route} "
+                "espeak-ng route sentences"
+            )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--n", type=int, default=24)
     parser.add_argument("--unspliced", type=int, default=40)
     parser.add_argument("--conditions", default=",".join(CONDITIONS))
+    parser.add_argument("--recognition", type=int, default=40, help="prompts for the recognition rows")
     args = parser.parse_args()
     table(args.n, [c.strip() for c in args.conditions.split(",")])
     if args.unspliced:
         own_transcripts(args.unspliced)
+    if args.recognition:
+        recognition(args.recognition, 20)
 
 
 if __name__ == "__main__":

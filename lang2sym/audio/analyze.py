@@ -18,8 +18,8 @@ from .assemble import heard_text, to_guidance
 from .pauses import energy, silent_pauses, uncovered_speech
 from .reading import Audio, load_audio
 from .recognize import (
-    IN_DOMAIN_AT,
     UNCLEAR,
+    in_domain,
     recognition_notes,
     recognize,
     unclear_words,
@@ -111,9 +111,9 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
     notes += signal_notes(audio)
     if source == "recognition":
         confidence = utterance_confidence(heard)
-        unclear = unclear_words(guidance.symbols, heard, item_spans, fit >= IN_DOMAIN_AT)
+        unclear = unclear_words(guidance.symbols, heard, item_spans, in_domain(fit))
         notes += recognition_notes(heard, unclear, fit)
-        complete = fit >= IN_DOMAIN_AT and not unclear
+        complete = in_domain(fit) and not unclear
         if unclear:  # those words give no symbol: symbolize again without them
             heard = [replace(h, word=UNCLEAR) if k in unclear else h for k, h in enumerate(heard)]
             base, spans = _joined([h.word for h in heard])

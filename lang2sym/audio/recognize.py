@@ -44,7 +44,12 @@ class Recognition:
 
     @property
     def in_domain(self) -> bool:
-        return self.domain_fit >= IN_DOMAIN_AT
+        return in_domain(self.domain_fit)
+
+
+def in_domain(fit: float) -> bool:
+    """Whether an utterance with this route-LM fit is route guidance (see :data:`IN_DOMAIN_AT`)."""
+    return fit >= IN_DOMAIN_AT
 
 
 @lru_cache(maxsize=2)
@@ -137,7 +142,7 @@ def utterance_confidence(heard: list[Heard]) -> float:
 def recognition_notes(heard: list[Heard], unclear: set[int], fit: float) -> list[str]:
     """What the record must say about what was not understood."""
     notes = []
-    if fit < IN_DOMAIN_AT:
+    if not in_domain(fit):
         notes.append(
             f"the speech is far from route guidance (LM fit {fit:.1f} < {IN_DOMAIN_AT}): it may not be "
             "directions at all; only words both decoders heard give symbols"
