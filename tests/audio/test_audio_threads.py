@@ -53,9 +53,9 @@ def test_threads_at_once_give_the_serial_results(threads):
 def test_a_decoders_result_does_not_depend_on_what_it_decoded_before():
     from lang2sym.audio import sphinx
     from lang2sym.audio.reading import load_audio
-    from lang2sym.audio.recognize import recognizer
+    from lang2sym.audio.recognize import decoder as recognition_decoder
 
     samples = load_audio(WAV).samples
-    decoder = recognizer()
+    decoder = recognition_decoder("route")
     runs = [[(w.word, w.start, w.end) for w in sphinx.decode(decoder, samples)] for _ in range(3)]
     assert runs[0] == runs[1] == runs[2]

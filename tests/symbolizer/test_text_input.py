@@ -122,3 +122,17 @@ def test_the_batch_record_of_a_normalised_text_keeps_the_given_text():
     record = Symbolizer()("ｔｕｒｎ ｌｅｆｔ").to_dict()
     assert record["text"] == "ｔｕｒｎ ｌｅｆｔ" and record["phrases"][0]["text"] == "ｔｕｒｎ ｌｅｆｔ"
     assert record["fluent_text"] == "turn left"
+
+
+def test_unresolved_spans_survive_normalising_and_parts(symbolizer):
+    """A text read normalised or in parts keeps its motions no symbol says, in the given text's offsets: the
+    whole is not complete when a part is not (a robot must not take it for a whole route)."""
+    text = "Turn left. " * (PART_CHARS // 11 + 5) + "Then head north."
+    g = symbolizer(text)
+    assert len(g.notes) >= 1 and g.complete is False
+    (u,) = g.unresolved
+    assert (u.kind, u.text) == ("map", "head north") and text[u.start : u.end] == "head north"
+    normalised = "\uff54urn left, then head north"  # a fullwidth letter: normalised before reading
+    g = symbolizer(normalised)
+    assert g.notes
+    assert [(x.kind, normalised[x.start : x.end]) for x in g.unresolved] == [("map", "head north")]
