@@ -257,7 +257,7 @@ class AudioInfo:
     #: Recognition only: the utterance's confidence (mean of its words').
     confidence: float | None = None
     #: False when part of what was said is not in the symbols: out-of-domain speech, or words too unclear
-    #: to give a symbol (the notes say which). At merge this joins ``Guidance.complete``.
+    #: to give a symbol (the notes say which). :attr:`Guidance.complete` is False then too.
     complete: bool = True
 
     def __init__(
@@ -397,8 +397,9 @@ class Guidance:
 
     @property
     def complete(self) -> bool:
-        """False when some motion gave no symbol (:attr:`unresolved`): the symbols are part of the route."""
-        return not self.unresolved
+        """False when some motion gave no symbol (:attr:`unresolved`), or the recording was not understood
+        well enough (:attr:`AudioInfo.complete`): the symbols are only part of the route, ask again."""
+        return not self.unresolved and (self.audio is None or self.audio.complete)
 
     def to_dict(self) -> dict[str, Any]:
         """The CLI's JSON record (without input fields): flat symbol and confidence lists plus the details."""
@@ -410,7 +411,7 @@ class Guidance:
             "cues": [c.to_dict() for c in self.cues],
             "landmarks": [lm.to_dict() for lm in self.landmarks],
             "unresolved": [u.to_dict() for u in self.unresolved],
-            "complete": not self.unresolved,
+            "complete": self.complete,
             "fluent_text": self.fluent_text,
             "phrases": [s.to_dict() for s in self.symbols],
         }

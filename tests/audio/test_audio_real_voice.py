@@ -115,6 +115,7 @@ def test_recognition_of_speech_that_is_no_route_guidance_gives_no_symbol():
         assert any("far from route guidance" in n or "without confidence" in n for n in g.audio.notes)
         assert g.audio.confidence is not None and all(w.confidence is not None for w in g.audio.words)
         assert g.to_dict()["audio"]["complete"] is False
+        assert g.complete is False and g.to_dict()["complete"] is False  # the whole record says so too
 
 
 def test_route_speech_recognised_keeps_its_symbols_with_confidences(tmp_path):
@@ -129,6 +130,7 @@ def test_route_speech_recognised_keeps_its_symbols_with_confidences(tmp_path):
     assert left.confidence == 1.0  # the general English decoder heard it too
     # "front" is heard as "around": not a likely route sentence, so the record is not complete
     assert g.audio.complete is False and g.audio.notes
+    assert g.complete is False and g.unresolved == ()  # not understood: ask again, though no motion is unsaid
 
 
 def test_clipped_and_telephone_band_recordings_are_noted(items):
