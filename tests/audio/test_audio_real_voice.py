@@ -118,19 +118,20 @@ def test_recognition_of_speech_that_is_no_route_guidance_gives_no_symbol():
         assert g.complete is False and g.to_dict()["complete"] is False  # the whole record says so too
 
 
-def test_route_speech_recognised_keeps_its_symbols_with_confidences(tmp_path):
-    """alsa-utils' 'Front left' (another human speaker, 48 kHz) is route talk: its left turn stays."""
+def test_a_real_speakers_direction_word_is_heard_with_confidence_and_the_record_is_incomplete(tmp_path):
+    """alsa-utils' 'Front left' (another human speaker, 48 kHz): "left" is heard by both decoders (confidence
+    1.0), "front" as "around". "around left" is read as going round (an unresolved motion, no symbol), and
+    the utterance is far from route talk: the record is not complete, so a robot asks again."""
     from audio_helpers import ALSA, need
 
     path = ALSA / "Front_Left.wav"
     need(str(path), path.is_file(), "alsa-utils")
     g = analyze_audio(path)
-    assert g.directions == ["L"]
     left = next(w for w in g.audio.words if w.word == "left")
     assert left.confidence == 1.0  # the general English decoder heard it too
-    # "front" is heard as "around": not a likely route sentence, so the record is not complete
     assert g.audio.complete is False and g.audio.notes
-    assert g.complete is False and g.unresolved == ()  # not understood: ask again, though no motion is unsaid
+    assert g.complete is False and g.to_dict()["complete"] is False
+    assert g.directions == [] and [u.kind for u in g.unresolved] == ["around"]
 
 
 def test_clipped_and_telephone_band_recordings_are_noted(items):
