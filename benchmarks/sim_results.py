@@ -1,427 +1,220 @@
-"""The TrustNav results: train PPO per profile, mode and seed, evaluate it against the baselines, write
-docs/results.md and its plots.
+"""The TrustNav results on held-out scenarios: train PPO variants per profile and seed, evaluate them and the
+baselines, write docs/results.md (benchmarks/sim_results_doc.py) from the results JSON.
 
-    python benchmarks/sim_results.py [--timesteps 150000] [--seeds 0 1 2] [--episodes 300] [--jobs 2]
-                                     [--runs-dir .sim_runs] [--reuse] [--docs docs]
+    python benchmarks/sim_results.py [--timesteps 150000] [--seeds 0 1 2 3 4] [--episodes 300] [--jobs 2]
+                                     [--scheduler ADDRESS | --serial] [--runs-dir .sim_runs] [--reuse]
+                                     [--docs docs] [--render-only]
 
-Runs (each a `lang2sym sim train` run directory under --runs-dir):
-- every profile x mode (paper, gated) x seed, the symbolizer in the loop, default RewardConfig;
-- every profile x seed in mode paper without the trust term (w_o = 0), for where tau_r converges;
-- misleading x mode x seed with true symbols and tau_h (ablation: what hearing through the symbolizer costs).
+The grid (seeds x profiles x variants) runs as Dask tasks: a LocalCluster of --jobs single-threaded worker
+processes by default, or the running cluster at --scheduler; --serial runs every task in this process. Every
+task seeds all it draws from, so the results are the same either way (tests/sim/test_sim_grid.py).
 
-Evaluation: seed s's episodes are env seeds 100000 (s + 1) + i, the same for every policy. The best fixed
-threshold is chosen per profile, mode and hearing on separate tuning episodes (env seeds 900000 + i), then
-evaluated like the others. Figures are the mean and standard deviation over the seeds. A block between the
-markers <!-- discussion --> and <!-- /discussion --> in an existing results.md is kept (hand-written notes).
+- The default variant (``DEFAULT``) on every profile with every seed; in misleading also the same variant
+  trained with tau_h held at 0.5 (every seed), and the earlier steps (``LADDER``) on the first
+  ``--ladder-seeds`` seeds, so each step is measured old against new on the same seeds and episodes.
+- Every run is trained on the "train" scenarios and evaluated on the --episodes "heldout" ones (env seeds
+  0 .. episodes - 1, the same for every policy), on a floor plan no profile trains on
+  (``grid.HELDOUT_PLANS``), and (misleading) with tau_h constant and shuffled.
+- The baselines meet the same episodes (policy seed 0); the best fixed threshold is chosen per profile and
+  mode on --episodes tuning episodes of the "train" scenarios (env seeds 900000 + i).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
-import statistics
+import os
+import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import replace
 from pathlib import Path
 
 PROFILES = ("office", "mall", "misleading")
-MODES = ("paper", "gated")
-POLICIES = ("random", "gullible", "skeptical", "best threshold", "learned", "oracle")
+DEFAULT = "gated-memory"
+NO_TAU_H = "gated-memory-no-tau_h"
+LADDER = ("paper", "gated-paper-reward", "gated")
+BASELINES = ("random", "gullible", "skeptical", "oracle", "asking-oracle")
 THRESHOLDS = tuple(k / 10 for k in range(10))
 TUNING_SEED = 900_000
-KEEP_START, KEEP_END = "<!-- discussion -->", "<!-- /discussion -->"
 
 
-def run_name(profile: str, mode: str, hearing: str, trust: bool, seed: int) -> str:
-    return f"{profile}-{mode}-{hearing}-{'trust' if trust else 'notrust'}-s{seed}"
+def train_plan(args) -> list[tuple[str, str, int]]:
+    """(profile, variant, seed) of every run of the grid."""
+    plan = [("misleading", DEFAULT, s) for s in args.seeds]  # in order of need: the targets first
+    plan += [("misleading", NO_TAU_H, s) for s in args.seeds]
+    plan += [(p, DEFAULT, s) for p in ("office", "mall") for s in args.seeds]
+    plan += [("misleading", v, s) for v in LADDER[::-1] for s in args.seeds[: args.ladder_seeds]]
+    return plan
 
 
-def env_cfg(profile: str, mode: str, hearing: str, trust: bool = True) -> dict:
-    from lang2sym.sim.rewards import RewardConfig
-    from lang2sym.sim.train import env_config
+def mode_of(variant: str) -> str:
+    from lang2sym.sim.grid import VARIANTS
 
-    reward = RewardConfig() if trust else replace(RewardConfig(), w_o=0.0)
-    return env_config(profile, mode, hearing, reward=reward)
+    return VARIANTS[variant].mode
 
 
-def train_task(task: tuple) -> dict:
-    out, profile, mode, hearing, trust, seed, timesteps = task
-    from lang2sym.sim.train import train
+def eval_plan(args, runs: Path, thresholds: dict) -> list[dict]:
+    """Every evaluation task: a dict of evaluate_one's arguments plus "cell" (how results.md names it)."""
+    from lang2sym.sim.grid import HELDOUT_PLANS, run_name
 
-    return train(out, env_cfg(profile, mode, hearing, trust), timesteps, seed, progress=False)
+    tasks = []
+    by_setting: dict[tuple[str, str], list[int]] = {}
+    for profile, variant, seed in train_plan(args):
+        by_setting.setdefault((profile, variant), []).append(seed)
+    where = {"heldout": {"split": "heldout"}}
+    for (profile, variant), seeds in by_setting.items():
+        places = dict(where, plan={"split": "all", "floorplan": HELDOUT_PLANS[profile]})
+        for kind, extra in places.items():
+            for seed in seeds:
+                run = str(runs / run_name(profile, variant, seed))
+                tasks.append({"cell": [profile, variant, kind, seed], "policy": run, **extra})
+    for profile in PROFILES:
+        for mode in ("gated", "paper") if profile == "misleading" else ("gated",):
+            names = [*BASELINES, f"threshold:{thresholds[profile, mode]}"]
+            names += [f"threshold:{t}" for t in THRESHOLDS if t != thresholds[profile, mode]]
+            for name in names:
+                for kind in ("heldout", "plan"):
+                    extra = where["heldout"] if kind == "heldout" else {
+                        "split": "all", "floorplan": HELDOUT_PLANS[profile]}
+                    tasks.append({"cell": [profile, f"{mode}:{name}", kind, 0], "policy": name,
+                                  "profile": profile, "mode": mode, **extra})
+    for task in tasks:
+        task.update(episodes=args.episodes, seed=0, policy_seed=0)
+    return tasks
 
 
-def eval_episodes(seed: int) -> int:
-    return 100_000 * (seed + 1)
+def tune_task(task: dict) -> dict:
+    """Success of every fixed threshold on the tuning episodes of the train scenarios."""
+    from lang2sym.sim.grid import evaluate_one
 
-
-def tune_task(task: tuple) -> tuple:
-    """The best fixed threshold of one (profile, mode, hearing) on the tuning episodes."""
-    profile, mode, hearing, episodes = task
-    from lang2sym.sim.evaluate import evaluate
-    from lang2sym.sim.policies import make_policy
-    from lang2sym.sim.train import build_env
-
-    env = build_env(env_cfg(profile, mode, hearing))
-    rates = {
-        t: evaluate(env, make_policy(f"threshold:{t}", 0), episodes, TUNING_SEED)["success_rate"]
+    return {
+        str(t): evaluate_one(f"threshold:{t}", task["episodes"], TUNING_SEED, 0, profile=task["profile"],
+                             mode=task["mode"], split="train")["success_rate"]
         for t in THRESHOLDS
     }
-    best = max(THRESHOLDS, key=lambda t: (rates[t], -t))
-    return (profile, mode, hearing), best, rates
 
 
-def eval_task(task: tuple) -> tuple:
-    """Every policy on seed ``seed``'s evaluation episodes."""
-    profile, mode, hearing, seed, episodes, threshold, run_dirs = task
-    from lang2sym.sim.evaluate import evaluate
-    from lang2sym.sim.policies import LearnedPolicy, make_policy
-    from lang2sym.sim.runs import load_model
-    from lang2sym.sim.train import build_env
+def ablation_tasks(args, runs: Path) -> list[dict]:
+    from lang2sym.sim.grid import run_name
 
-    env = build_env(env_cfg(profile, mode, hearing))
-    policies = {name: make_policy(name, seed) for name in ("random", "gullible", "skeptical", "oracle")}
-    policies["best threshold"] = make_policy(f"threshold:{threshold}", seed)
-    for label, run_dir in run_dirs.items():
-        policies[label] = LearnedPolicy(load_model(run_dir))
-    return (profile, mode, hearing, seed), {
-        name: evaluate(env, policy, episodes, eval_episodes(seed)) for name, policy in policies.items()
+    seeds = args.seeds
+    return [{"variant": v, "runs": [str(runs / run_name("misleading", v, s)) for s in seeds],
+             "episodes": args.episodes} for v in (DEFAULT, "gated")
+            if v == DEFAULT or len(seeds[: args.ladder_seeds]) == len(seeds)]
+
+
+def ablate_task(task: dict) -> dict:
+    from lang2sym.sim.ablation import ablation_report
+    from lang2sym.sim.grid import run_name
+
+    retrained = [str(Path(r).parent / run_name("misleading", NO_TAU_H, int(r.rsplit("-s", 1)[1])))
+                 for r in task["runs"]] if task["variant"] == DEFAULT else None
+    return ablation_report(task["runs"], task["episodes"], 0, retrained, split="heldout")
+
+
+def print_trained(config: dict) -> None:
+    print(f"trained {config['profile']} {config['mode']} seed {config['seed']}: {config['train_seconds']:.0f} s",
+          time.strftime("%H:%M:%S"), flush=True)
+
+
+def client_for(args):
+    """None (serial), a Client of the cluster at --scheduler, or of a new LocalCluster."""
+    if args.serial:
+        return None, None
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler:
+        return Client(args.scheduler), None
+    os.environ.setdefault("OMP_NUM_THREADS", "1")  # the workers inherit it: one core each
+    cluster = LocalCluster(n_workers=args.jobs, threads_per_worker=1, processes=True, dashboard_address=None)
+    return Client(cluster), cluster
+
+
+def run_grid(args) -> dict:
+    """Train, tune, evaluate; the results as JSON-ready data."""
+    from lang2sym.sim.evaluate import pooled
+    from lang2sym.sim.grid import evaluate_task, run_name, run_tasks, train_task
+
+    runs = args.runs_dir
+    client, cluster = client_for(args)
+    try:
+        train = []
+        for profile, variant, seed in train_plan(args):
+            out = runs / run_name(profile, variant, seed)
+            if not (args.reuse and (out / "config.json").is_file()):
+                train.append({"out": str(out), "profile": profile, "variant": variant, "seed": seed,
+                              "timesteps": args.timesteps, "ppo": args.ppo})
+        started = time.perf_counter()
+        for config in run_tasks(train_task, train, client, report=print_trained):
+            pass
+        combos = [(p, "gated") for p in PROFILES] + [("misleading", "paper")]
+        tuning = run_tasks(tune_task, [{"profile": p, "mode": m, "episodes": args.episodes} for p, m in combos],
+                           client)
+        rates = {f"{p}|{m}": r for (p, m), r in zip(combos, tuning, strict=True)}
+        thresholds = {(p, m): max(THRESHOLDS, key=lambda t: (r[str(t)], -t))
+                      for (p, m), r in zip(combos, tuning, strict=True)}
+        tasks = eval_plan(args, runs, thresholds)
+        reports = run_tasks(evaluate_task, [{k: v for k, v in t.items() if k != "cell"} for t in tasks], client)
+        ablations = run_tasks(ablate_task, ablation_tasks(args, runs), client)
+        grid_seconds = time.perf_counter() - started
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+    cells: dict[str, list] = {}
+    for task, report in zip(tasks, reports, strict=True):
+        profile, policy, kind, _ = task["cell"]
+        cells.setdefault(f"{profile}|{policy}|{kind}", []).append(report)
+    out = {}
+    for key, group in cells.items():
+        report = pooled(group)
+        out[key] = {
+            **{k: v for k, v in report.items() if k not in ("per_episode", "env")},
+            "success": [[int(s["success"]) for s in r["per_episode"]] for r in group],
+            "policies": [r["policy"] for r in group],
+            "env": group[0]["env"],
+        }
+    configs = [json.loads((runs / run_name(*p) / "config.json").read_text()) for p in train_plan(args)]
+    return {
+        "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()},
+        "thresholds": {f"{p}|{m}": t for (p, m), t in thresholds.items()},
+        "tuning": rates,
+        "cells": out,
+        "ablation": dict(zip([t["variant"] for t in ablation_tasks(args, runs)], ablations, strict=True)),
+        "train_seconds": [c["train_seconds"] for c in configs],
+        "grid_seconds": grid_seconds,
     }
 
 
-def mean_sd(values: list) -> tuple[float | None, float | None]:
-    values = [v for v in values if v is not None]
-    if not values:
-        return None, None
-    return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
-
-
-def fmt(values: list, scale: float = 1.0, digits: int = 1) -> str:
-    mean, sd = mean_sd(values)
-    if mean is None:
-        return "-"
-    return f"{mean * scale:.{digits}f} ± {sd * scale:.{digits}f}"
-
-
-# -- plots ---------------------------------------------------------------------------------------------------
-def save(fig, out: Path) -> None:
-    import matplotlib.pyplot as plt
-
-    from lang2sym.io.atomic import save_figure
-
-    fig.tight_layout()
-    save_figure(fig, out, dpi=100)
-    plt.close(fig)
-
-
-def curve(run_dir: Path, log: str, key: str, grid, window: int = 200):
-    import numpy as np
-
-    from lang2sym.sim.plotting import series
-    from lang2sym.sim.runs import read_log
-
-    steps, values = series(read_log(run_dir / log), key, window)
-    return np.interp(grid, steps, values) if steps else np.full(len(grid), np.nan)
-
-
-def plot_training(runs: Path, seeds: list[int], timesteps: int, out: Path) -> None:
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    grid = np.linspace(timesteps / 50, timesteps, 50)
-    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8), sharey=True)
-    for ax, profile in zip(axes, PROFILES, strict=True):
-        for mode, colour in (("paper", "C0"), ("gated", "C2")):
-            dirs = [runs / run_name(profile, mode, "symbolizer", True, s) for s in seeds]
-            ys = np.array([curve(d, "training_log.csv", "reward", grid) for d in dirs])
-            ax.plot(grid, ys.mean(0), color=colour, label=f"learned, {mode}")
-            ax.fill_between(grid, ys.min(0), ys.max(0), color=colour, alpha=0.15)
-        dirs = [runs / run_name(profile, "paper", "symbolizer", True, s) for s in seeds]
-        ys = np.array([curve(d, "random_log.csv", "reward", grid) for d in dirs])
-        ax.plot(grid, ys.mean(0), color="grey", label="random exploration")
-        ax.set(title=profile, xlabel="training steps")
-    axes[0].set_ylabel("episode reward (rolling mean of 200)")
-    axes[0].legend()
-    save(fig, out)
-
-
-def plot_tau(runs: Path, seeds: list[int], timesteps: int, tau_h: dict, out: Path) -> None:
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    grid = np.linspace(timesteps / 50, timesteps, 50)
-    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8), sharey=True)
-    for ax, profile in zip(axes, PROFILES, strict=True):
-        for trust, colour, label in (
-            (True, "C0", "with r_trust"),
-            (False, "C3", "without r_trust (w_o = 0)"),
-        ):
-            dirs = [runs / run_name(profile, "paper", "symbolizer", trust, s) for s in seeds]
-            ys = np.array([curve(d, "training_log.csv", "mean_tau_r", grid) for d in dirs])
-            ax.plot(grid, np.nanmean(ys, 0), color=colour, label=f"tau_r, {label}")
-            ax.fill_between(grid, np.nanmin(ys, 0), np.nanmax(ys, 0), color=colour, alpha=0.15)
-        ax.axhline(tau_h[profile], color="k", linestyle="--", label="mean tau_h heard (gullible)")
-        ax.set(title=f"{profile} (mode paper)", xlabel="training steps", ylim=(0, 1))
-    axes[0].set_ylabel("mean tau_r over guided decisions")
-    axes[0].legend(fontsize=8)
-    save(fig, out)
-
-
-def plot_personalities(results: dict, seeds: list[int], out: Path) -> None:
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    fig, axes = plt.subplots(2, 2, figsize=(14, 7))
-    x = np.arange(len(PROFILES))
-    width = 0.8 / len(POLICIES)
-    for row, mode in enumerate(MODES):
-        for col, (key, scale, label) in enumerate(
-            (("success_rate", 100, "success rate (%)"), ("extra_gateways", 1, "extra gateways (successes)"))
-        ):
-            ax = axes[row][col]
-            for k, policy in enumerate(POLICIES):
-                stats = [
-                    mean_sd([results[(p, mode, "symbolizer", s)][policy][key] for s in seeds])
-                    for p in PROFILES
-                ]
-                means = [0 if m is None else m * scale for m, _ in stats]
-                sds = [0 if d is None else d * scale for _, d in stats]
-                ax.bar(
-                    x + (k - len(POLICIES) / 2 + 0.5) * width, means, width, yerr=sds, capsize=2, label=policy
-                )
-            ax.set_xticks(x, PROFILES)
-            ax.set(ylabel=label, title=f"mode {mode}")
-    axes[0][0].legend(fontsize=8, ncol=2)
-    save(fig, out)
-
-
-# -- the document --------------------------------------------------------------------------------------------
-HEADER = (
-    "profile",
-    "mode",
-    "policy",
-    "success %",
-    "extra gateways",
-    "interactions",
-    "reward",
-    "mean tau_r",
-    "mean tau_h",
-)
-COLUMNS = (
-    ("success_rate", 100, 1),
-    ("extra_gateways", 1, 2),
-    ("interactions", 1, 2),
-    ("reward", 1, 2),
-    ("mean_tau_r", 1, 2),
-    ("mean_tau_h", 1, 2),
-)
-
-
-def table(results: dict, hearing: str, seeds: list[int], profiles=PROFILES) -> list[str]:
-    lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
-    for profile in profiles:
-        for mode in MODES:
-            for policy in POLICIES:
-                rows = [results[(profile, mode, hearing, s)][policy] for s in seeds]
-                cells = [fmt([r[key] for r in rows], scale, digits) for key, scale, digits in COLUMNS]
-                lines.append("| " + " | ".join([profile, mode, policy, *cells]) + " |")
-    return lines
-
-
-def targets(results: dict, seeds: list[int]) -> list[str]:
-    def rate(profile, mode, policy):
-        return 100 * statistics.fmean(
-            results[(profile, mode, "symbolizer", s)][policy]["success_rate"] for s in seeds
-        )
-
-    lines = ["| target | mode | profile | learned | reference | met? |", "|---|---|---|---|---|---|"]
-    for mode in MODES:
-        for profile in PROFILES:
-            best = max(rate(profile, mode, "gullible"), rate(profile, mode, "skeptical"))
-            learned = rate(profile, mode, "learned")
-            lines.append(
-                f"| within 3 points of max(gullible, skeptical) | {mode} | {profile} | {learned:.1f} | "
-                f"{best:.1f} | {'yes' if learned >= best - 3 else 'no'} |"
-            )
-            lines.append(
-                f"| clearly better than random (+10 points) | {mode} | {profile} | {learned:.1f} | "
-                f"{rate(profile, mode, 'random'):.1f} | "
-                f"{'yes' if learned >= rate(profile, mode, 'random') + 10 else 'no'} |"
-            )
-        for profile, ref, margin in (("misleading", "gullible", 4), ("office", "skeptical", 20)):
-            learned, other = rate(profile, mode, "learned"), rate(profile, mode, ref)
-            lines.append(
-                f"| beats {ref} by >= {margin} | {mode} | {profile} | {learned:.1f} | {other:.1f} | "
-                f"{'yes' if learned >= other + margin else 'no'} |"
-            )
-        for profile in PROFILES:
-            learned, other = rate(profile, mode, "learned"), rate(profile, mode, "best threshold")
-            lines.append(
-                f"| vs the best fixed threshold (report) | {mode} | {profile} | {learned:.1f} | "
-                f"{other:.1f} | {learned - other:+.1f} |"
-            )
-    return lines
-
-
-INTRO = """
-Generated by `python benchmarks/sim_results.py --timesteps {timesteps} --seeds {seeds} --episodes {episodes}
---jobs {jobs}` in {minutes:.0f} min (see [sim.md](sim.md) for the model and every choice in it). Each learned
-policy is PPO with the default `PPOSettings` for {timesteps:,} steps; mean ± standard deviation over {n_seeds}
-seeds (training seed s, evaluated on {episodes} episodes of its own seed set, the same episodes for every
-policy). Training took {train} s per run with {jobs} runs in parallel on this 2-core machine (one core each;
-benchmarks/sim.py times a run alone).
-"""
-
-
-def write_doc(path: Path, args, results, thresholds, configs, tau_h, seconds) -> None:
-    kept = ""
-    if path.is_file():
-        old = path.read_text(encoding="utf-8")
-        if KEEP_START in old and KEEP_END in old:
-            kept = old[old.index(KEEP_START) : old.index(KEEP_END) + len(KEEP_END)]
-    note = "(Discussion: written by hand after a run; kept when the script reruns.)"
-    kept = kept or f"{KEEP_START}\n{note}\n{KEEP_END}"
-    train_s = [
-        c["train_seconds"] for c in configs if c["hearing"] == "symbolizer" and c["env"]["reward"]["w_o"]
-    ]
-    lines = [
-        "# TrustNav results",
-        "",
-        INTRO.format(
-            timesteps=args.timesteps,
-            seeds=" ".join(map(str, args.seeds)),
-            episodes=args.episodes,
-            jobs=args.jobs,
-            minutes=seconds / 60,
-            n_seeds=len(args.seeds),
-            train=fmt(train_s, 1, 1),
-        )
-        .replace("\n", " ")
-        .strip(),
-        "",
-        "Best fixed thresholds (chosen on separate tuning episodes): "
-        + ", ".join(f"{p} {m} {h}: {t}" for (p, m, h), t in sorted(thresholds.items()))
-        + ".",
-        "",
-        kept,
-        "",
-        "## Targets",
-        "",
-        *targets(results, args.seeds),
-        "",
-        "## The best personality per place (the symbolizer in the loop)",
-        "",
-        "![success rate and extra gateways per policy](sim_personalities.png)",
-        "",
-        *table(results, "symbolizer", args.seeds),
-        "",
-        "## Ablation: true symbols and tau_h (misleading)",
-        "",
-        *table(results, "true", args.seeds, profiles=("misleading",)),
-        "",
-        "## Learning curves",
-        "",
-        "![episode reward over training, learned vs random exploration](sim_reward.png)",
-        "",
-        "## Where tau_r converges",
-        "",
-        "Mean heard tau_h of the guidance a gullible robot follows: "
-        + ", ".join(f"{p} {tau_h[p]:.2f}" for p in PROFILES)
-        + ".",
-        "",
-        "![tau_r over training with and without the trust reward](sim_tau.png)",
-        "",
-        "| profile | final tau_r, with r_trust | final tau_r, without r_trust | mean tau_h |",
-        "|---|---|---|---|",
-    ]
-    for profile in PROFILES:
-        with_t = [results[(profile, "paper", "symbolizer", s)]["learned"]["mean_tau_r"] for s in args.seeds]
-        without = [
-            results[(profile, "paper", "symbolizer", s)]["learned (no r_trust)"]["mean_tau_r"]
-            for s in args.seeds
-        ]
-        lines.append(f"| {profile} | {fmt(with_t, 1, 2)} | {fmt(without, 1, 2)} | {tau_h[profile]:.2f} |")
-    lines += [
-        "",
-        "(tau_r here is the evaluated policy's mean tau_r over the decisions where it had guidance.)",
-        "",
-    ]
-    from lang2sym.sim.runs import write_bytes
-
-    write_bytes(path, "\n".join(lines).encode("utf-8"))
-
-
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--timesteps", type=int, default=150_000)
-    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
+    parser.add_argument("--ladder-seeds", type=int, default=2, help="seeds of the earlier variants")
     parser.add_argument("--episodes", type=int, default=300)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2, help="LocalCluster workers")
+    parser.add_argument("--scheduler", help="address of a running Dask scheduler")
+    parser.add_argument("--serial", action="store_true", help="no Dask: every task in this process")
     parser.add_argument("--runs-dir", type=Path, default=Path(".sim_runs"))
     parser.add_argument("--docs", type=Path, default=Path("docs"))
     parser.add_argument("--reuse", action="store_true", help="keep finished runs in --runs-dir")
-    args = parser.parse_args()
-    start = time.perf_counter()
-    runs = args.runs_dir
-    jobs = [(p, m, "symbolizer", True) for p in PROFILES for m in MODES]
-    jobs += [(p, "paper", "symbolizer", False) for p in PROFILES]
-    jobs += [("misleading", m, "true", True) for m in MODES]
-    tasks = []
-    for profile, mode, hearing, trust in jobs:
-        for seed in args.seeds:
-            out = runs / run_name(profile, mode, hearing, trust, seed)
-            if not (args.reuse and (out / "config.json").is_file()):
-                tasks.append((str(out), profile, mode, hearing, trust, seed, args.timesteps))
-    pool = ProcessPoolExecutor(args.jobs, mp_context=multiprocessing.get_context("spawn"))
-    with pool:
-        for config in pool.map(train_task, tasks):
-            print(
-                f"trained {config['profile']} {config['mode']} {config['hearing']} seed {config['seed']}: "
-                f"{config['train_seconds']:.0f} s",
-                flush=True,
-            )
-        configs = [
-            json.loads((runs / run_name(*j, s) / "config.json").read_text()) for j in jobs for s in args.seeds
-        ]
-        combos = [(p, m, "symbolizer") for p in PROFILES for m in MODES] + [
-            ("misleading", m, "true") for m in MODES
-        ]
-        thresholds = {}
-        for key, best, rates in pool.map(tune_task, [(*c, args.episodes) for c in combos]):
-            thresholds[key] = best
-            print(f"thresholds {key}: " + " ".join(f"{t}={r:.2f}" for t, r in rates.items()), flush=True)
-        eval_tasks = []
-        for profile, mode, hearing in combos:
-            for seed in args.seeds:
-                dirs = {"learned": str(runs / run_name(profile, mode, hearing, True, seed))}
-                if mode == "paper" and hearing == "symbolizer":
-                    dirs["learned (no r_trust)"] = str(runs / run_name(profile, mode, hearing, False, seed))
-                eval_tasks.append(
-                    (profile, mode, hearing, seed, args.episodes, thresholds[(profile, mode, hearing)], dirs)
-                )
-        results = dict(pool.map(eval_task, eval_tasks))
-    tau_h = {
-        p: statistics.fmean(
-            results[(p, "paper", "symbolizer", s)]["gullible"]["mean_tau_h"] for s in args.seeds
-        )
-        for p in PROFILES
-    }
-    import matplotlib
+    parser.add_argument("--render-only", action="store_true", help="rewrite results.md from results.json")
+    parser.add_argument("--out", type=Path, help="results JSON (default: RUNS_DIR/results.json)")
+    args = parser.parse_args(argv)
+    args.ppo = {}
+    path = args.out or args.runs_dir / "results.json"
+    if not args.render_only:
+        from lang2sym.sim.runs import write_json
 
-    matplotlib.use("Agg")
-    args.docs.mkdir(parents=True, exist_ok=True)
-    plot_training(runs, args.seeds, args.timesteps, args.docs / "sim_reward.png")
-    plot_tau(runs, args.seeds, args.timesteps, tau_h, args.docs / "sim_tau.png")
-    plot_personalities(results, args.seeds, args.docs / "sim_personalities.png")
-    from lang2sym.sim.runs import write_json
+        args.runs_dir.mkdir(parents=True, exist_ok=True)
+        write_json(path, run_grid(args))
+        print(f"wrote {path}", flush=True)
+    if args.docs and str(args.docs) != "-":
+        sys.path.insert(0, str(Path(__file__).parent))
+        from sim_results_doc import write_results
 
-    write_json(runs / "results.json", {"|".join(map(str, k)): v for k, v in results.items()})
-    write_doc(
-        args.docs / "results.md", args, results, thresholds, configs, tau_h, time.perf_counter() - start
-    )
-    print(f"wrote {args.docs / 'results.md'} and its plots in {(time.perf_counter() - start) / 60:.1f} min")
+        write_results(json.loads(path.read_text()), args.docs)
+        print(f"wrote {args.docs / 'results.md'}")
 
 
 if __name__ == "__main__":

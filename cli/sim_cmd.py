@@ -23,13 +23,18 @@ sim_app = typer.Typer(
 # needs no import of the simulation.
 PROFILE_HELP = "office, mall or misleading"
 POLICY_HELP = (
-    "A run DIR (from `sim train`), random, gullible, skeptical, oracle or threshold:T (T = 0.0..0.9)."
+    "A run DIR (from `sim train`), random, gullible, skeptical, oracle, asking-oracle or threshold:T "
+    "(T = 0.0..0.9)."
 )
 
 ProfileOption = Annotated[str, typer.Option("--profile", help=f"Bystander profile: {PROFILE_HELP}.")]
 ModeOption = Annotated[
     str,
-    typer.Option("--mode", help="paper: tau_r only in the reward; gated: follow S[t] when tau_h >= tau_r."),
+    typer.Option(
+        "--mode",
+        help="gated (default): follow S[t] when tau_h >= tau_r, trust paid for being right; paper: the "
+        "paper's setup reproduced (tau_r only in the reward, which pays for following wrong guidance).",
+    ),
 ]
 HearingOption = Annotated[
     str,
@@ -61,10 +66,17 @@ def train_command(
     timesteps: Annotated[int, typer.Option("--timesteps", min=1, help="PPO training steps.")] = 150_000,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the envs and of PPO.")] = 0,
     n_envs: Annotated[int, typer.Option("--n-envs", min=1, help="Parallel envs (one process).")] = 8,
-    mode: ModeOption = "paper",
+    mode: ModeOption = "gated",
     hearing: HearingOption = "symbolizer",
     trust_reward: Annotated[
-        bool, typer.Option("--trust-reward/--no-trust-reward", help="Keep r_trust = -w_o |tau_h - tau_r|.")
+        bool, typer.Option("--trust-reward/--no-trust-reward", help="Keep the trust term (w_o or w_c).")
+    ] = True,
+    reward_scheme: Annotated[
+        str | None,
+        typer.Option("--reward", help="calibrated or paper (default: paper in mode paper, else calibrated)."),
+    ] = None,
+    memory: Annotated[
+        bool, typer.Option("--memory/--no-memory", help="Observe how earlier guidance turned out.")
     ] = True,
     start_target: Annotated[
         str, typer.Option("--start-target", help="sampled (default) or fixed (the profile's scenario).")
@@ -75,11 +87,17 @@ def train_command(
     """Train PPO; save the model, config.json and the training logs in --out."""
     from dataclasses import replace
 
-    from lang2sym.sim.rewards import RewardConfig
-    from lang2sym.sim.train import PPOSettings, train
+    from lang2sym.sim.rewards import REWARD_SCHEMES
+    from lang2sym.sim.train import PPOSettings, default_reward, train
 
-    reward = RewardConfig() if trust_reward else replace(RewardConfig(), w_o=0.0)
-    config = _env_config(profile, mode, hearing, reward=reward, start_target=start_target)
+    if reward_scheme is not None and reward_scheme not in REWARD_SCHEMES:
+        fail(f"--reward must be one of {', '.join(REWARD_SCHEMES)}, got {reward_scheme!r}")
+    reward = default_reward(mode)
+    if reward_scheme is not None:
+        reward = replace(reward, scheme=reward_scheme)
+    if not trust_reward:
+        reward = replace(reward, w_o=0.0, w_c=0.0)
+    config = _env_config(profile, mode, hearing, reward=reward, start_target=start_target, memory=memory)
     if out.exists() and not out.is_dir():
         fail(f"--out {out} exists and is not a directory")
     settings = replace(PPOSettings(), n_envs=n_envs, torch_threads=threads)
@@ -90,20 +108,43 @@ def train_command(
     )
 
 
+SplitOption = Annotated[
+    str,
+    typer.Option(
+        "--split",
+        help="Which scenarios: heldout (never trained on; default), train, or all (one (plan, start, target) "
+        "pair in 5 is held out).",
+    ),
+]
+FloorplanOption = Annotated[
+    str | None,
+    typer.Option("--floorplan", help="Evaluate on this shipped floor plan instead (a held-out plan: --split all)."),
+]
+PolicySeedOption = Annotated[
+    int, typer.Option("--policy-seed", help="Seed of a baseline's own random choices (not the episodes).")
+]
+
+
 @sim_app.command("evaluate")
 def evaluate_command(
-    policy: Annotated[str, typer.Option("--policy", help=POLICY_HELP)],
+    policy: Annotated[
+        list[str],
+        typer.Option("--policy", help=POLICY_HELP + " Repeat with run DIRs of several seeds to pool them."),
+    ],
     profile: Annotated[
         str | None, typer.Option("--profile", help=f"{PROFILE_HELP} (default: the run's, or office).")
     ] = None,
     episodes: Annotated[int, typer.Option("--episodes", min=1, help="Episodes to run.")] = 200,
     mode: Annotated[
-        str | None, typer.Option("--mode", help="paper or gated (default: the run's, or paper).")
+        str | None, typer.Option("--mode", help="paper or gated (default: the run's, or gated).")
     ] = None,
     hearing: Annotated[
         str | None, typer.Option("--hearing", help="symbolizer or true (default: the run's, or symbolizer).")
     ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Episode i uses env seed SEED + i.")] = 0,
+    policy_seed: PolicySeedOption = 0,
+    split: SplitOption = "heldout",
+    floorplan: FloorplanOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON.")] = False,
     decode: Annotated[
         str,
@@ -114,49 +155,61 @@ def evaluate_command(
         ),
     ] = "outcome",
 ) -> None:
-    """Run a policy for N episodes: success rate, extra gateways, interactions, reward, mean tau_r, tau_h."""
-    from lang2sym.sim.evaluate import METRICS, evaluate
-    from lang2sym.sim.policies import BASELINES, DECODINGS, LearnedPolicy, make_policy
-    from lang2sym.sim.runs import RunError, load_model, read_config
+    """Run a policy for N episodes: success rate with a 95% interval, extra gateways, interactions, reward,
+    mean tau_r and tau_h, and the trust metrics."""
+    from lang2sym.sim.evaluate import pooled
+    from lang2sym.sim.policies import DECODINGS
+    from lang2sym.sim.runs import RunError
 
     if decode not in DECODINGS:  # refused for a baseline too, where it would do nothing
         fail(f"--decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
-    from lang2sym.sim.train import build_env
-
-    overrides = {
-        k: v for k, v in (("profile", profile), ("mode", mode), ("hearing", hearing)) if v is not None
-    }
-    baseline = policy in BASELINES or policy.startswith("threshold:")  # a baseline name wins over a folder
-    if not baseline and Path(policy).is_dir():
-        try:
-            config, model = read_config(policy), load_model(policy)
-        except RunError as exc:
-            fail(str(exc))
-        env_cfg = {**config["env"], **overrides}
-        agent = LearnedPolicy(model, decode=decode)
-    else:
-        try:
-            agent = make_policy(policy, seed)
-        except ValueError as exc:
-            fail(f"{exc} (or a run directory; {policy!r} is neither)")
-        env_cfg = _env_config(
-            overrides.get("profile", "office"),
-            overrides.get("mode", "paper"),
-            overrides.get("hearing", "symbolizer"),
-        )
+    where = {"profile": profile, "mode": mode, "hearing": hearing, "split": split, "floorplan": floorplan}
     try:
-        env = build_env(env_cfg)
-        report = evaluate(env, agent, episodes, seed)
-    except ValueError as exc:
+        reports = [_evaluate_one(p, episodes, seed, policy_seed, decode, where) for p in policy]
+        report = pooled(reports)
+    except (RunError, ValueError) as exc:
         fail(str(exc))
+    env_cfg = reports[0]["env"]
     if as_json:
-        typer.echo(json.dumps({k: report[k] for k in METRICS}, indent=2))
+        typer.echo(json.dumps(report_json(report), indent=2))
         return
-    typer.echo(f"{agent.name} on {env_cfg['profile']} (mode {env_cfg['mode']}, hearing {env_cfg['hearing']})")
+    names = reports[0]["policy"] + (f" x{len(reports)}" if len(reports) > 1 else "")
+    typer.echo(f"{names} on {env_cfg['profile']} (mode {env_cfg['mode']}, hearing {env_cfg['hearing']}, split {split})")
+    _print_report(report)
+
+
+def _evaluate_one(policy: str, episodes: int, seed: int, policy_seed: int, decode: str, where: dict):
+    from lang2sym.sim.grid import evaluate_one
+
+    try:
+        return evaluate_one(policy, episodes, seed, policy_seed, decode, **where)
+    except ValueError as exc:
+        raise ValueError(f"--policy {policy}: {exc}") from exc
+
+
+def report_json(report: dict) -> dict:
+    """The JSON the CLI prints: the metrics, the 95% interval of the success rate, seeds, trust."""
+    from lang2sym.sim.evaluate import METRICS
+
+    out = {k: report[k] for k in METRICS}
+    out["success_interval"] = list(report["success_interval"])
+    out["seeds"] = report.get("seeds", 1)
+    out["trust"] = report["trust"]
+    return out
+
+
+def _print_report(report: dict) -> None:
+    from lang2sym.sim.evaluate import METRICS
+
     for key in METRICS:
         value = report[key]
         shown = "-" if value is None else (f"{value:.3f}" if isinstance(value, float) else str(value))
-        typer.echo(f"  {key:<15} {shown:>8}")
+        typer.echo(f"  {key:<22} {shown:>8}")
+    low, high = report["success_interval"]
+    typer.echo(f"  {'success 95% interval':<22} {low:.3f}-{high:.3f}")
+    for key, value in report["trust"].items():
+        shown = "-" if value is None else (f"{value:.3f}" if isinstance(value, float) else str(value))
+        typer.echo(f"  trust.{key:<16} {shown:>8}")
 
 
 @sim_app.command("plot")
@@ -178,3 +231,94 @@ def plot_command(
     except OSError as exc:
         fail(f"--out {out}: cannot write: {exc.strerror or exc}")
     typer.echo(f"wrote {out}")
+
+
+@sim_app.command("ablate")
+def ablate_command(
+    runs: Annotated[list[Path], typer.Argument(help="Run directories (one per training seed of one setting).")],
+    profile: Annotated[str | None, typer.Option("--profile", help=f"{PROFILE_HELP} (default: the run's).")] = None,
+    episodes: Annotated[int, typer.Option("--episodes", min=1, help="Episodes per run.")] = 300,
+    seed: Annotated[int, typer.Option("--seed", help="Episode i uses env seed SEED + i.")] = 0,
+    split: SplitOption = "heldout",
+    retrain: Annotated[
+        bool,
+        typer.Option(
+            "--retrain",
+            help="Also train each run again with tau_h held at 0.5 (same settings and seed, into DIR-no-tau_h; "
+            "an existing one is reused) and evaluate it.",
+        ),
+    ] = False,
+    retrained_runs: Annotated[
+        list[Path] | None,
+        typer.Option("--retrained", help="Runs already trained without tau_h (one per run, same order)."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON.")] = False,
+) -> None:
+    """Does the policy use tau_h? Success as trained, with every heard tau_h constant (its mean) and
+    shuffled, and (--retrain) trained without tau_h; each with a 95% interval and its drop from normal."""
+    from lang2sym.sim.ablation import ablation_report
+    from lang2sym.sim.runs import RunError
+
+    try:
+        retrained = [_retrain_without_tau_h(run) for run in runs] if retrain else None
+        if retrained_runs:
+            retrained = [str(r) for r in retrained_runs]
+        report = ablation_report([str(r) for r in runs], episodes, seed, retrained, profile=profile, split=split)
+    except (RunError, ValueError) as exc:
+        fail(str(exc))
+    if as_json:
+        typer.echo(json.dumps(report, indent=2))
+        return
+    for name, entry in report.items():
+        low, high = entry["success_interval"]
+        drop = entry.get("drop")
+        shown = "" if drop is None else f"   drop {drop['mean']:+.3f} ({drop['interval'][0]:+.3f}..{drop['interval'][1]:+.3f})"
+        typer.echo(f"{name:<26} success {entry['success_rate']:.3f} ({low:.3f}-{high:.3f}){shown}")
+
+
+def _retrain_without_tau_h(run: Path) -> str:
+    """``run`` trained again with tau_h held at 0.5 (grid.NO_TAU_H), into ``RUN-no-tau_h``."""
+    from lang2sym.sim.grid import NO_TAU_H
+    from lang2sym.sim.runs import read_config
+    from lang2sym.sim.train import PPOSettings, train
+
+    out = run.with_name(run.name + "-no-tau_h")
+    if (out / "config.json").is_file():
+        return str(out)
+    config = read_config(run)
+    env = {**config["env"], "tau_h_ablation": NO_TAU_H}
+    train(out, env, config["timesteps"], config["seed"], PPOSettings(**config["ppo"]), progress=False)
+    return str(out)
+
+
+@sim_app.command("replay")
+def replay_command(
+    policy: Annotated[str, typer.Argument(help=POLICY_HELP)],
+    out: Annotated[Path, typer.Option("--out", help="The GIF to write (.gif).")],
+    episode: Annotated[int, typer.Option("--episode", min=0, help="Episode N of `sim evaluate`.")] = 0,
+    profile: Annotated[str | None, typer.Option("--profile", help=f"{PROFILE_HELP}.")] = None,
+    mode: Annotated[str | None, typer.Option("--mode", help="paper or gated.")] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Episode i uses env seed SEED + i.")] = 0,
+    policy_seed: PolicySeedOption = 0,
+    split: SplitOption = "heldout",
+    floorplan: FloorplanOption = None,
+    fps: Annotated[int, typer.Option("--fps", min=1, help="Events per second in the GIF.")] = 2,
+) -> None:
+    """Draw one episode (the same one `sim evaluate` runs as episode N) as an animated GIF: the floor plan,
+    the robot, the bystanders and what was said, one frame per event."""
+    from lang2sym.sim.grid import replay_frames
+    from lang2sym.sim.render import write_gif
+    from lang2sym.sim.runs import RunError
+
+    if out.suffix.lower() != ".gif":
+        fail(f"--out {out}: only .gif is written (got {out.suffix or 'no suffix'})")
+    where = {"profile": profile, "mode": mode, "split": split, "floorplan": floorplan}
+    try:
+        frames = replay_frames(policy, episode, seed, policy_seed, **where)
+    except (RunError, ValueError) as exc:
+        fail(str(exc))
+    try:
+        write_gif(frames, out, fps)
+    except OSError as exc:
+        fail(f"--out {out}: cannot write: {exc.strerror or exc}")
+    typer.echo(f"wrote {out} ({len(frames)} frames)")

@@ -23,13 +23,25 @@ from lang2sym.sim.spaces import Move, decode_action, encode_action
 from lang2sym.sim.world import WorldConfig
 
 ENV_ID = "lang2sym/TrustNav-v0"
+#: One registered id per profile, e.g. "lang2sym/TrustNav-misleading-v0".
+PROFILE_IDS = {name: f"lang2sym/TrustNav-{name}-v0" for name in PROFILES}
+#: The env truncates after max_events = 15 events (one step each); the ids add gymnasium's TimeLimit too.
+MAX_EPISODE_STEPS = 15
 
-if ENV_ID not in gymnasium.registry:
-    gymnasium.register(id=ENV_ID, entry_point="lang2sym.sim.env:TrustNavEnv")
+for _id, _kwargs in ((ENV_ID, {}), *((i, {"profile": p}) for p, i in PROFILE_IDS.items())):
+    if _id not in gymnasium.registry:
+        gymnasium.register(
+            id=_id,
+            entry_point="lang2sym.sim.env:TrustNavEnv",
+            max_episode_steps=MAX_EPISODE_STEPS,
+            kwargs=_kwargs,
+        )
 
 __all__ = [
     "ENV_ID",
+    "MAX_EPISODE_STEPS",
     "PROFILES",
+    "PROFILE_IDS",
     "Move",
     "Profile",
     "RewardConfig",

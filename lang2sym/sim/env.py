@@ -13,12 +13,16 @@ from lang2sym.floorplan import HEADINGS, FloorPlan
 from lang2sym.sim.bystanders import Bystander, Hearing, HearingMode, spawn_bystanders
 from lang2sym.sim.profiles import Profile, get_profile
 from lang2sym.sim.rewards import RewardConfig, arrival_rewards, interaction_reward, symbol_reward
-from lang2sym.sim.scenarios import n_gmin, span, start_choices, worlds_for
+from lang2sym.sim.ablation import ABLATIONS, TauHAblation
+from lang2sym.sim.motion import MotionMixin
+from lang2sym.sim.scenarios import SPLITS, in_split, n_gmin, own_scenario, span, start_choices, worlds_for
 from lang2sym.sim.spaces import CORRIDOR_BRANCHES, N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, ObsLayout
 from lang2sym.sim.world import QUARTER_TURNS, WorldConfig
 from lang2sym.trust import TrustConfig
 
 MODES = ("paper", "gated")
+#: The memory features measure progress towards the target in units of this many metres (clipped to 1).
+MEMORY_SCALE_M = 20.0
 #: D_h is observed in units of D_H_SCALE * ask_radius (clipped to 1), so "at hand" is D_h <= 1 / D_H_SCALE.
 D_H_SCALE = 4.0
 #: Clockwise quarter turns of the moves L, R, U, D.
@@ -26,7 +30,7 @@ MOVE_TURNS = tuple(QUARTER_TURNS[m.name] for m in Move if m != Move.I)
 _MOVE_NAMES = tuple(m.name for m in Move)
 
 
-class TrustNavEnv(gym.Env):
+class TrustNavEnv(MotionMixin, gym.Env):
     """
     ## Description
     A robot must reach a target place on a Lang2Sym floor plan it cannot see. Bystanders walk the corridors;
@@ -66,6 +70,7 @@ class TrustNavEnv(gym.Env):
     | N_G | 1 | gateways crossed / max_events |
     | D_h | 1 | distance to the nearest bystander not yet asked / (4 ask_radius), clipped to 1 |
     | D_t | 1 | straight-line distance to the target / plan span (clipped to 1) |
+    | memory (``memory=True``) | 3 | how earlier guidance turned out: progress towards the target over the last event, progress since the current guidance was heard (0 without guidance), and the outcome of the last guidance that was followed and ended (+1 closer, -1 not closer, 0 none yet); progress in units of 20 m, clipped to [-1, 1] |
 
     With ``encoding="scalar"`` S is l_max codes (L R U D U* = 0.2 ... 1.0, 0 = empty: the paper's scalar
     codes); ``branches=False`` drops the branch bits.
@@ -73,19 +78,39 @@ class TrustNavEnv(gym.Env):
     ## Rewards
     r_i + r_t + r_g + r_s (``rewards.RewardConfig``): r_i penalises asking nobody, asking beyond I_min and
     passing up a bystander without guidance; r_t = r_reached at the target; r_g = r_gmin for the fewest
-    gateways, else -w_n (N_G - N_Gmin); r_s = r_follow - w_o |tau_h[t] - tau_r| for following S[t], or
-    r_optimal for not following it but moving along a shortest path. ``info["reward_terms"]`` has each
-    term and ``info["why"]`` the reason for each non-zero one.
+    gateways, else -w_n (N_G - N_Gmin). r_s, at a gateway with guidance, by ``RewardConfig.scheme``:
+
+    | scheme | followed S[t], right | followed S[t], wrong | not followed |
+    |--------|----------------------|----------------------|--------------|
+    | calibrated (default) | r_follow + w_c | -w_c | +w_c if S[t] wrong, -w_c if right; + r_optimal on a shortest path |
+    | paper (reproduction) | r_follow - w_o abs(tau_h[t] - tau_r) | the same | r_optimal on a shortest path |
+
+    S[t] is *right* when its move leads one corridor closer to the target. ``info["reward_terms"]`` has
+    each term, ``info["why"]`` the reason for each non-zero one, and ``info["decision"]`` (at a gateway with
+    guidance) the heard tau_h[t], tau_r, whether the robot followed S[t] and whether S[t] was right.
 
     ## Starting State
     A floor plan of the profile's kinds (drawn per episode), a start and a target place ``hops`` corridors
     apart (default 3..7) and a start heading facing a corridor, all sampled (``start_target="sampled"``, the
     default) or the profile's fixed scenario (``"fixed"``, the paper's setting). h_min..h_max bystanders at
-    uniform points of the corridors. No guidance.
+    uniform points of the corridors. No guidance. ``split`` ("train", "heldout" or "all", the default)
+    keeps the sampled scenarios of one share: one (plan, {start, target}) pair in 5 is held out
+    (``scenarios.split_of``). ``reset(options={"scenario": {"start": ..., "target": ..., "heading": ...,
+    "floorplan": ...}})`` runs one scenario of your own (places by name; heading and plan optional).
 
     ## Episode End
     Terminated when the robot reaches the target. Truncated after ``max_events`` events (default 15, the
-    paper's). The last ``info["summary"]`` gives success, return, N_G, N_Gmin, interactions, mean tau_r/h.
+    paper's; the registered ids add a ``TimeLimit`` of the same 15 steps). The last ``info["summary"]``
+    gives success, return, N_G, N_Gmin, interactions, mean tau_r/h. ``step`` before ``reset`` or after the
+    end is a RuntimeError.
+
+    ## Registered ids
+    | id | profile |
+    |----|---------|
+    | ``lang2sym/TrustNav-v0`` | office (any ``profile=``) |
+    | ``lang2sym/TrustNav-office-v0`` | office |
+    | ``lang2sym/TrustNav-mall-v0`` | mall |
+    | ``lang2sym/TrustNav-misleading-v0`` | misleading |
 
     ## Arguments
     ``profile`` ("office", "mall", "misleading" or a Profile), ``mode`` ("paper"/"gated"), ``hearing``
@@ -93,15 +118,18 @@ class TrustNavEnv(gym.Env):
     kinds), ``start_target`` ("sampled"/"fixed"), ``start``/``target``/``heading`` (a fixed scenario of your
     own), ``hops`` ((min, max) corridors between sampled places), ``max_events``, ``l_max``, ``encoding``,
     ``branches``, ``reward`` (RewardConfig), ``world`` (WorldConfig), ``trust`` (TrustConfig for the
-    symbolizer), ``render_mode`` (None or "ansi").
+    symbolizer), ``split``, ``memory`` (the memory features), ``tau_h_ablation`` (None; "constant:V": every
+    heard tau_h is V; "shuffled": each is replaced by a random earlier-heard one; the gate and the
+    observation then see that value, ``info["decision"]`` the real one), ``render_mode`` (None, "ansi": a
+    line of text, "rgb_array": the floor plan, robot, bystanders and what was said, ``render.draw``).
     """
 
-    metadata = {"render_modes": ["ansi"], "render_fps": 4}
+    metadata = {"render_modes": ["ansi", "rgb_array"], "render_fps": 2}
 
     def __init__(
         self,
         profile: str | Profile = "office",
-        mode: Literal["paper", "gated"] = "paper",
+        mode: Literal["paper", "gated"] = "gated",
         hearing: HearingMode = "symbolizer",
         floorplan: str | FloorPlan | None = None,
         start_target: Literal["sampled", "fixed"] = "sampled",
@@ -116,6 +144,9 @@ class TrustNavEnv(gym.Env):
         reward: RewardConfig | None = None,
         world: WorldConfig | None = None,
         trust: TrustConfig | None = None,
+        split: str = "all",
+        memory: bool = False,
+        tau_h_ablation: str | None = None,
         render_mode: str | None = None,
     ):
         self.profile = get_profile(profile)
@@ -125,18 +156,23 @@ class TrustNavEnv(gym.Env):
             raise ValueError(f"start_target must be 'sampled' or 'fixed', got {start_target!r}")
         if max_events < 1:
             raise ValueError(f"max_events must be >= 1, got {max_events}")
-        if render_mode not in (None, "ansi"):
-            raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode must be None, 'ansi' or 'rgb_array', got {render_mode!r}")
+        if split not in SPLITS:
+            raise ValueError(f"split must be one of {', '.join(SPLITS)}, got {split!r}")
         self.mode, self.max_events, self.render_mode = mode, max_events, render_mode
         self.reward_config = reward or RewardConfig()
         self.world_config = world or WorldConfig()
-        self.layout = ObsLayout(l_max, encoding, branches)
+        self.layout = ObsLayout(l_max, encoding, branches, memory)
         self.hearing = Hearing(self.profile, hearing, trust)
+        self.ablation = TauHAblation(tau_h_ablation)
         self.worlds = worlds_for(self.profile, floorplan, self.world_config.metres_per_unit)
-        self.scenarios = [
-            start_choices(world, self.profile, start_target, start, target, heading, hops)
-            for world in self.worlds
-        ]
+        own = start is not None or target is not None or start_target == "fixed"
+        self.scenarios = []
+        for world in self.worlds:
+            choices = start_choices(world, self.profile, start_target, start, target, heading, hops)
+            self.scenarios.append(choices if own else in_split(world, choices, split))
+        self.phase = "new"  # "new" (never reset), "running", "over" (terminated or truncated)
         self.action_space = gym.spaces.Discrete(N_ACTIONS)
         low, high = self.layout.bounds()
         self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
@@ -146,9 +182,12 @@ class TrustNavEnv(gym.Env):
         super().reset(seed=seed)
         rng = random.Random(int(self.np_random.integers(2**63)))
         k = rng.randrange(len(self.worlds))
-        self.world = world = self.worlds[k]
         choices = self.scenarios[k]
-        self.start, self.heading, self.target = choices[rng.randrange(len(choices))]
+        pick = choices[rng.randrange(len(choices))]
+        if options and options.get("scenario") is not None:
+            k, pick = own_scenario(self.worlds, self.profile, options["scenario"], rng)
+        self.world = world = self.worlds[k]
+        self.start, self.heading, self.target = pick
         self.n_gmin = n_gmin(world, self.start, self.heading, self.target)
         self.span = span(world)
         self.behind = -1  # the node last left: in a corridor, the end behind the robot
@@ -163,6 +202,13 @@ class TrustNavEnv(gym.Env):
         self.total = 0.0
         self.tau_r_sum = self.tau_h_sum = 0.0
         self.guided_decisions = 0
+        self.tau_heard: tuple[float, ...] = ()  # tau_h as heard, before any ablation
+        self.heard_at: float | None = None  # distance to the target when the current guidance was heard
+        self.followed_any = False  # the current guidance was followed at least once
+        self.last_outcome = 0.0  # +1 / -1: the last followed guidance ended closer / not closer; 0: none yet
+        self.d_target = self.d_before = self._target_distance()
+        self.last_text, self.last_event = "", "start"
+        self.phase = "running"
         self.place_bystanders(
             spawn_bystanders(
                 world, self.profile, self.target, random.Random(rng.getrandbits(64)), self.world_config
@@ -171,6 +217,10 @@ class TrustNavEnv(gym.Env):
         info = {"event": "start", "plan": world.plan.name, "node": world.names[self.start]}
         info.update(target=world.names[self.target], heading=HEADINGS[self.heading], n_gmin=self.n_gmin)
         return self._obs(), info
+
+    def _target_distance(self) -> float:
+        tx, ty = self.world.pos[self.target]
+        return math.hypot(tx - self.x, ty - self.y)
 
     def place_bystanders(self, bystanders: list[Bystander]) -> None:
         """Replace this episode's bystanders (scripted scenarios and tests); call right after ``reset``."""
@@ -186,9 +236,16 @@ class TrustNavEnv(gym.Env):
         return self.ptr < len(self.symbols)
 
     def step(self, action):
+        if self.phase != "running":
+            raise RuntimeError(
+                "call reset() before step()"
+                if self.phase == "new"
+                else "the episode is over (terminated or truncated): call reset() before step()"
+            )
         move, level = divmod(int(action), TAU_LEVELS)
         if not 0 <= move < len(Move):
             raise ValueError(f"action must be in 0..{N_ACTIONS - 1}, got {action!r}")
+        self.d_before = self._target_distance()
         tau_r = level / TAU_LEVELS
         cfg, world = self.reward_config, self.world
         self.events += 1
@@ -237,8 +294,10 @@ class TrustNavEnv(gym.Env):
             node=world.names[self.node] if self.node >= 0 else None,
             heading=HEADINGS[self.heading],
         )
+        self.last_event = event
         if reached or truncated:
             info["summary"] = self.summary(reached)
+            self.phase = "over"
         return self._obs(), reward, reached, truncated, info
 
     def _decide(self, move: int, tau_r: float, info: dict) -> tuple[str, bool, float, str]:
@@ -254,8 +313,18 @@ class TrustNavEnv(gym.Env):
         info["followed"] = followed
         r_s, why = 0.0, ""
         if guided:
-            optimal = nxt >= 0 and world.hops[nxt][self.target] < world.hops[node][self.target]
-            r_s, why = symbol_reward(self.reward_config, followed, optimal, self.tau[self.ptr], tau_r)
+            hops = world.hops
+            optimal = nxt >= 0 and hops[nxt][self.target] < hops[node][self.target]
+            meant = world.next_node[node][(self.heading + MOVE_TURNS[current]) % 4]
+            right = meant >= 0 and hops[meant][self.target] < hops[node][self.target]
+            r_s, why = symbol_reward(self.reward_config, followed, right, optimal, self.tau[self.ptr], tau_r)
+            info["decision"] = {
+                "tau_h": self.tau_heard[self.ptr],
+                "tau_r": tau_r,
+                "followed": followed,
+                "right": right,
+            }
+            self.followed_any = self.followed_any or followed
             self.tau_r_sum += tau_r
             self.tau_h_sum += self.tau[self.ptr]
             self.guided_decisions += 1
@@ -276,7 +345,7 @@ class TrustNavEnv(gym.Env):
         return event, reached, r_s, why
 
     def drop_guidance(self) -> None:
-        self.symbols, self.tau, self.ptr, self.following_star = (), (), 0, False
+        self.symbols, self.tau, self.tau_heard, self.ptr, self.following_star = (), (), (), 0, False
 
     def executed_move(self, move: int, tau_r: float) -> int:
         """The move ``step`` would execute for (move, tau_r) here: in mode gated, S[t] at a gateway where
@@ -289,41 +358,6 @@ class TrustNavEnv(gym.Env):
             return SYMBOL_MOVE[self.symbols[self.ptr]]
         return move
 
-    def _travel(self, to: int) -> tuple[str, bool]:
-        """Move towards node ``to`` until arriving or meeting a bystander; (event, reached the target)."""
-        world = self.world
-        tx, ty = world.pos[to]
-        dx, dy = tx - self.x, ty - self.y
-        length = math.hypot(dx, dy)
-        speed = self.world_config.robot_speed
-        vx, vy = dx / length * speed, dy / length * speed
-        t_end = self.t + length / speed
-        first, who = t_end, -1
-        radius = self.world_config.meet_radius
-        # only a walker within this distance now can close in to `radius` before t_end
-        reach = radius + (speed + self.world_config.bystander_speed[1]) * (t_end - self.t)
-        for i, walker in enumerate(self.walkers):
-            if not self.met[i] and self.dist[i] <= reach:
-                t = walker.first_meeting(self.x, self.y, vx, vy, self.t, first, radius)
-                if t < first:
-                    first, who = t, i
-        if who >= 0:
-            self.x += vx * (first - self.t)
-            self.y += vy * (first - self.t)
-            self.t = first
-            if self.node >= 0:
-                self.behind = self.node
-            self.node, self.ahead = -1, to
-            self.met[who] = True
-            return "meeting", False
-        self.x, self.y, self.t = tx, ty, t_end
-        self.node, self.ahead = to, -1
-        self.n_g += 1
-        if self.following_star and world.next_node[to][self.heading] < 0:
-            self.ptr += 1  # U* ends where the corridor ends; the next symbol applies here
-            self.following_star = False
-        return "gateway", to == self.target
-
     def _ask(self, who: int, info: dict) -> None:
         person = self.bystanders[who]
         decision = self.node if self.node >= 0 else self.ahead
@@ -331,7 +365,11 @@ class TrustNavEnv(gym.Env):
             self.world, decision, self.heading, self.target, self.t, self.profile, self.layout.l_max
         )
         heard = self.hearing.hear(said, self.layout.l_max)
-        self.symbols, self.tau, self.ptr, self.following_star = heard.symbols, heard.tau_h, 0, False
+        self._end_guidance()
+        self.symbols, self.ptr, self.following_star = heard.symbols, 0, False
+        self.tau_heard, self.tau = heard.tau_h, self.ablation.apply(heard.tau_h, self.np_random)
+        self.heard_at, self.followed_any = self._target_distance(), False
+        self.last_text = heard.text or " ".join(heard.symbols)
         info["said"] = {
             "symbols": list(said.symbols),
             "confidence": [round(c, 3) for c in said.confidence],
@@ -339,32 +377,23 @@ class TrustNavEnv(gym.Env):
         }
         info["heard"] = {"symbols": list(heard.symbols), "tau_h": list(heard.tau_h), "text": heard.text}
 
-    def _look_around(self) -> None:
-        """D_h and who is at hand: the nearest bystander not asked yet (once asked, a bystander has said what
-        they know); everyone within ask_radius counts as met (they trigger no meeting event later)."""
-        nearest, who, radius = math.inf, -1, self.world_config.ask_radius
-        t, x, y, asked, dist = self.t, self.x, self.y, self.asked, self.dist
-        for i, walker in enumerate(self.walkers):
-            leg = walker.legs[0]
-            if leg[1] <= t:
-                walker.forget_before(t)
-                leg = walker.legs[0]
-            d = math.hypot(leg[2] + leg[4] * (t - leg[0]) - x, leg[3] + leg[5] * (t - leg[0]) - y)
-            dist[i] = d
-            if i in asked:
-                continue
-            if d <= radius:
-                self.met[i] = True
-            if d < nearest:
-                nearest, who = d, i
-        self.d_h = nearest
-        self.at_hand = who if nearest <= radius else -1
+    def _end_guidance(self) -> None:
+        """Remember how the guidance that just ended turned out (memory features), if it was followed."""
+        if self.heard_at is not None and self.followed_any:
+            self.last_outcome = 1.0 if self._target_distance() < self.heard_at else -1.0
+        self.heard_at, self.followed_any = None, False
 
     # -- observation and summary --------------------------------------------------------------------------
     def _obs(self) -> np.ndarray:
         world = self.world
         branches = world.branch_bits[self.node][self.heading] if self.node >= 0 else CORRIDOR_BRANCHES
-        tx, ty = world.pos[self.target]
+        d_target = self._target_distance()
+        memory = ()
+        if self.layout.memory:
+            if not self.guided:
+                self._end_guidance()
+            since = 0.0 if self.heard_at is None else (self.heard_at - d_target) / MEMORY_SCALE_M
+            memory = ((self.d_before - d_target) / MEMORY_SCALE_M, since, self.last_outcome)
         return self.layout.encode(
             self.symbols[self.ptr :],
             self.tau[self.ptr :],
@@ -372,7 +401,8 @@ class TrustNavEnv(gym.Env):
             self.n_i / self.max_events,
             self.n_g / self.max_events,
             self.d_h / (D_H_SCALE * self.world_config.ask_radius),
-            math.hypot(tx - self.x, ty - self.y) / self.span,
+            d_target / self.span,
+            memory,
         )
 
     def summary(self, success: bool) -> dict[str, Any]:
@@ -391,19 +421,10 @@ class TrustNavEnv(gym.Env):
             "mean_tau_h": self.tau_h_sum / n if n else None,
         }
 
-    def render(self) -> str | None:
-        if self.render_mode != "ansi":
+    def render(self):
+        """"ansi": one line of text; "rgb_array": an image (``render.draw``); None without a render_mode."""
+        if self.render_mode is None:
             return None
-        w = self.world
-        where = w.names[self.node] if self.node >= 0 else f"corridor to {w.names[self.ahead]}"
-        guidance = (
-            " ".join(
-                f"{s}({t:.2f})" for s, t in zip(self.symbols[self.ptr :], self.tau[self.ptr :], strict=True)
-            )
-            or "none"
-        )
-        return (
-            f"t={self.t:.1f}s {where} facing {HEADINGS[self.heading]}, target {w.names[self.target]} | "
-            f"guidance {guidance} | N_G {self.n_g}/{self.n_gmin} N_I {self.n_i} events {self.events}"
-            f"/{self.max_events} | nearest bystander {self.d_h:.1f} m"
-        )
+        from lang2sym.sim import render
+
+        return render.describe(self) if self.render_mode == "ansi" else render.draw(self)

@@ -9,7 +9,11 @@ oracle reads the map.
   tau_h[t] >= T (tau_r = T), and otherwise explores: a random branch, never back unless at a dead end.
 - ``gullible`` = ``threshold:0`` (follows everything, spec section 4's tau_r = 0).
 - ``skeptical``: never asks, never follows; it explores (tau_r = 0.9, the top level, never used).
-- ``oracle``: takes a shortest-path move, never asks.
+- ``oracle``: takes a shortest-path move, never asks. Its success is capped below 100% only by the
+  15-event limit, where bystander meetings on its way use up events (docs/sim.md).
+- ``asking-oracle``: the oracle that also asks a bystander at hand while it has no guidance and fewer than
+  I_min interactions, and follows S[t] exactly when S[t] is right: it passes up no reward the map allows,
+  the ceiling on return we measure (not a proven maximum).
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import numpy as np
 from lang2sym.sim.env import MOVE_TURNS, TrustNavEnv
 from lang2sym.sim.spaces import N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, encode_action
 
-BASELINES = ("random", "gullible", "skeptical", "oracle")
+BASELINES = ("random", "gullible", "skeptical", "oracle", "asking-oracle")
 #: How a LearnedPolicy turns its action probabilities into one action (see LearnedPolicy).
 DECODINGS = ("outcome", "argmax")
 
@@ -77,6 +81,20 @@ class OraclePolicy:
         return encode_action(shortest_move(env), 0.9)
 
 
+class AskingOracle:
+    """Knows the map, asks while it may do so for free, follows S[t] exactly when it is right."""
+
+    name = "asking-oracle"
+
+    def act(self, obs, env: TrustNavEnv) -> int:
+        if not env.guided and env.at_hand >= 0 and env.n_i < env.reward_config.i_min:
+            return encode_action(Move.I, 0.0)
+        best = shortest_move(env)
+        if env.node >= 0 and env.guided and SYMBOL_MOVE[env.symbols[env.ptr]] == best:
+            return encode_action(best, 0.0)  # following right guidance: tau_r 0 (the gate agrees)
+        return encode_action(best, 0.9)
+
+
 def branch_open(env: TrustNavEnv, move: int) -> bool:
     """Whether ``move`` (L, R, U, D) has a corridor from where the robot is (mid-corridor: U and D do)."""
     if env.node < 0:
@@ -98,7 +116,8 @@ def shortest_move(env: TrustNavEnv) -> Move:
 
 
 def make_policy(name: str, seed: int = 0) -> Policy:
-    """A baseline by name: random, gullible, skeptical, oracle or threshold:T (T in 0..0.9)."""
+    """A baseline by name: random, gullible, skeptical, oracle, asking-oracle or threshold:T (T in 0..0.9).
+    ``seed`` seeds the policy's own random choices (random actions, exploring), not the episodes."""
     if name == "random":
         return RandomPolicy(seed)
     if name == "gullible":
@@ -107,6 +126,8 @@ def make_policy(name: str, seed: int = 0) -> Policy:
         return ThresholdPolicy(0.9, seed, ask=False, name="skeptical")
     if name == "oracle":
         return OraclePolicy()
+    if name == "asking-oracle":
+        return AskingOracle()
     if name.startswith("threshold:"):
         try:
             tau_r = float(name.split(":", 1)[1])
@@ -133,17 +154,24 @@ class LearnedPolicy:
         if decode not in DECODINGS:
             raise ValueError(f"decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
         self.model, self.name, self.decode = model, name, decode
+        #: The policy's probability of executing S[t] at the last gateway with guidance (None elsewhere):
+        #: a graded follow decision, for trust_metrics' auc_p_follow_right.
+        self.follow_probability: float | None = None
 
     def act(self, obs, env: TrustNavEnv) -> int:
-        if self.decode == "argmax":
-            action, _ = self.model.predict(obs, deterministic=True)
-            return int(action)
         probs = action_probabilities(self.model, obs)
         mass: dict[int, float] = {}
         outcome = {}
         for (move, level), p in np.ndenumerate(probs):
             out = outcome[move, level] = env.executed_move(move, level / TAU_LEVELS)
             mass[out] = mass.get(out, 0.0) + p
+        guided_here = env.node >= 0 and env.guided
+        self.follow_probability = (
+            float(mass.get(SYMBOL_MOVE[env.symbols[env.ptr]], 0.0)) if guided_here else None
+        )
+        if self.decode == "argmax":
+            action, _ = self.model.predict(obs, deterministic=True)
+            return int(action)
         chosen = max(mass, key=mass.__getitem__)
         move, level = max((a for a in outcome if outcome[a] == chosen), key=lambda a: probs[a])
         return int(move) * TAU_LEVELS + int(level)

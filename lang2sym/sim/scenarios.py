@@ -2,11 +2,41 @@
 
 from __future__ import annotations
 
+import random
+import zlib
 from functools import lru_cache
+from typing import Any
 
 from lang2sym.floorplan import HEADINGS, FloorPlan
 from lang2sym.sim.profiles import Profile
 from lang2sym.sim.world import World, world_for
+
+
+#: Which scenarios an env draws from: the training share, the held-out share, or both.
+SPLITS = ("train", "heldout", "all")
+#: One (floor plan, {start, target}) pair in HELDOUT_EVERY is held out, both ways and every start heading.
+HELDOUT_EVERY = 5
+
+
+def split_of(plan: str, start: str, target: str) -> str:
+    """"heldout" or "train" for a (floor plan, start node, target node). A CRC-32 of the names of the plan
+    and of the unordered pair, so A -> B and B -> A fall together, the split is the same in every process,
+    and it does not move when other plans or pairs are added."""
+    a, b = sorted((start, target))
+    return "heldout" if zlib.crc32(f"{plan}|{a}|{b}".encode()) % HELDOUT_EVERY == 0 else "train"
+
+
+def in_split(world: World, choices: list[tuple[int, int, int]], split: str) -> list[tuple[int, int, int]]:
+    """The (start, heading, target) triples of ``choices`` that belong to ``split`` (train, heldout, all)."""
+    if split not in SPLITS:
+        raise ValueError(f"split must be one of {', '.join(SPLITS)}, got {split!r}")
+    if split == "all":
+        return choices
+    names, plan = world.names, world.plan.name
+    kept = [c for c in choices if split_of(plan, names[c[0]], names[c[2]]) == split]
+    if not kept:
+        raise ValueError(f"floor plan {plan!r}: no scenario in split {split!r}")
+    return kept
 
 
 def worlds_for(profile: Profile, floorplan: str | FloorPlan | None, metres_per_unit: float) -> list[World]:
@@ -59,6 +89,29 @@ def start_choices(
                 raise ValueError(f"heading {d!r} is not one of {', '.join(HEADINGS)}")
             choices.append((node, HEADINGS.index(d), goal))
     return choices
+
+
+def own_scenario(
+    worlds: list[World], profile: Profile, scenario: Any, rng: random.Random
+) -> tuple[int, tuple[int, int, int]]:
+    """The world index and (start, heading, target) of ``reset(options={"scenario": {...}})``: a dict with
+    "start" and "target" (places or nodes), optional "heading" (N E S W; else a random one facing a
+    corridor) and "floorplan" (required when the env has more than one)."""
+    if not isinstance(scenario, dict) or "start" not in scenario or "target" not in scenario:
+        raise ValueError(f'options["scenario"] must be a dict with "start" and "target", got {scenario!r}')
+    plans = [w.plan.name for w in worlds]
+    plan = scenario.get("floorplan", plans[0] if len(plans) == 1 else None)
+    if plan not in plans:
+        raise ValueError(f'options["scenario"]: "floorplan" must be one of {", ".join(plans)}, got {plan!r}')
+    k = plans.index(plan)
+    start, target, heading = scenario["start"], scenario["target"], scenario.get("heading")
+    try:
+        choices = start_choices(worlds[k], profile, "sampled", start, target, heading, (0, 0))
+    except KeyError as exc:
+        raise ValueError(f'options["scenario"]: {exc.args[0]}') from exc
+    if not choices:
+        raise ValueError(f'options["scenario"]: no corridor leaves {start!r} on {plan}')
+    return k, choices[rng.randrange(len(choices))]
 
 
 @lru_cache(maxsize=64)

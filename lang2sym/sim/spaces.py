@@ -29,6 +29,8 @@ SYMBOL_ORDER = ("L", "R", "U", "D", "U*")
 SYMBOL_INDEX = {s: i for i, s in enumerate(SYMBOL_ORDER)}
 #: tau_h of a slot that holds no symbol (no guidance yet, or fewer than l_max symbols left).
 TAU_FILL = -1.0
+#: Memory values (ObsLayout.memory): progress over the last event, since the guidance, last outcome.
+MEMORY_SIZE = 3
 #: The branch bits (L, R, U, D) in a corridor: carry on or turn back.
 CORRIDOR_BRANCHES = (0, 0, 1, 1)
 
@@ -42,12 +44,23 @@ def decode_action(action: int) -> tuple[Move, float]:
     return Move(move), level / TAU_LEVELS
 
 
+#: The largest tau_r that rounds to a level (0.9); encode_action refuses anything outside [0, this].
+TAU_R_MAX = (TAU_LEVELS - 0.5) / TAU_LEVELS
+
+
 def encode_action(move: Move | int | str, tau_r: float = 0.0) -> int:
-    """The action for ``move`` (a Move, its value or its name) at ``tau_r`` (rounded to a level, 0..0.9)."""
+    """The action for ``move`` (a Move, its value or its name: L R U D I) at ``tau_r``, rounded to the
+    nearest level 0.0..0.9. A tau_r outside [0, 0.95) or an unknown move is a ValueError."""
     if isinstance(move, str):
+        if move not in Move.__members__:
+            raise ValueError(f"move must be one of {', '.join(Move.__members__)}, got {move!r}")
         move = Move[move]
-    level = min(TAU_LEVELS - 1, max(0, round(float(tau_r) * TAU_LEVELS)))
-    return int(move) * TAU_LEVELS + level
+    elif not 0 <= int(move) < len(Move):
+        raise ValueError(f"move must be in 0..{len(Move) - 1} ({', '.join(Move.__members__)}), got {move!r}")
+    tau_r = float(tau_r)
+    if not 0.0 <= tau_r < TAU_R_MAX:  # NaN fails too
+        raise ValueError(f"tau_r must lie in [0, 0.9] (levels 0.0..0.9), got {tau_r!r}")
+    return int(move) * TAU_LEVELS + round(tau_r * TAU_LEVELS)
 
 
 @dataclass(frozen=True)
@@ -57,6 +70,7 @@ class ObsLayout:
     l_max: int = 5
     encoding: Literal["onehot", "scalar"] = "onehot"
     branches: bool = True
+    memory: bool = False  # 3 more values after D_t: how earlier guidance turned out (TrustNavEnv)
 
     def __post_init__(self) -> None:
         if self.encoding not in ("onehot", "scalar"):
@@ -83,14 +97,17 @@ class ObsLayout:
 
     @cached_property
     def size(self) -> int:
-        return self.scalar_start + 4
+        return self.scalar_start + 4 + (MEMORY_SIZE if self.memory else 0)
 
-    def encode(self, symbols, tau, branches, n_i: float, n_g: float, d_h: float, d_t: float) -> np.ndarray:
+    def encode(
+        self, symbols, tau, branches, n_i: float, n_g: float, d_h: float, d_t: float, memory=()
+    ) -> np.ndarray:
         """The observation: the first l_max of the remaining ``symbols`` with their ``tau`` (the rest
-        TAU_FILL), the ``branches`` bits (L, R, U, D), then N_I, N_G, D_h, D_t (already scaled; clipped to 1).
+        TAU_FILL), the ``branches`` bits (L, R, U, D), then N_I, N_G, D_h, D_t (already scaled; clipped to 1)
+        and, with ``memory``, its MEMORY_SIZE values (clipped to [-1, 1]).
         """
         tau0, s0 = self.tau_start, self.scalar_start
-        obs = np.zeros(s0 + 4, dtype=np.float32)
+        obs = np.zeros(self.size, dtype=np.float32)
         symbols = symbols[: self.l_max]
         onehot = self.encoding == "onehot"
         for k, symbol in enumerate(symbols):
@@ -103,11 +120,14 @@ class ObsLayout:
         if self.branches:
             obs[self.branch_start : tau0] = branches
         obs[s0 : s0 + 4] = (min(1.0, n_i), min(1.0, n_g), min(1.0, d_h), min(1.0, d_t))
+        if self.memory:
+            obs[s0 + 4 :] = np.clip(memory, -1.0, 1.0)
         return obs
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         low = np.zeros(self.size, dtype=np.float32)
         low[self.tau_start : self.scalar_start] = TAU_FILL
+        low[self.scalar_start + 4 :] = -1.0
         return low, np.ones(self.size, dtype=np.float32)
 
     def decode(self, obs) -> dict:
@@ -126,7 +146,7 @@ class ObsLayout:
                     break
                 symbols.append(SYMBOL_ORDER[code - 1])
         tau = obs[self.tau_start : self.scalar_start]
-        n_i, n_g, d_h, d_t = obs[self.scalar_start :]
+        n_i, n_g, d_h, d_t = obs[self.scalar_start : self.scalar_start + 4]
         out = {
             "symbols": symbols,
             "tau_h": [float(v) for v in tau[: len(symbols)]],
@@ -135,6 +155,8 @@ class ObsLayout:
             "d_h": float(d_h),
             "d_t": float(d_t),
         }
+        if self.memory:
+            out["memory"] = [float(v) for v in obs[self.scalar_start + 4 :]]
         if self.branches:
             bits = obs[self.branch_start : self.tau_start]
             out["branches"] = [m.name for m, b in zip(Move, bits, strict=False) if b > 0.5]

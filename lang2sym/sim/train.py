@@ -45,22 +45,30 @@ class PPOSettings:
                 raise ValueError(f"PPOSettings.{name} must be >= 1, got {getattr(self, name)}")
 
 
+def default_reward(mode: str) -> RewardConfig:
+    """The reward of a mode: mode paper reproduces the paper's setup with its reward (scheme "paper", which
+    pays for following wrong guidance); mode gated, the default, pays for trust that was right."""
+    return RewardConfig.paper() if mode == "paper" else RewardConfig()
+
+
 def env_config(
     profile: str = "office",
-    mode: str = "paper",
+    mode: str = "gated",
     hearing: str = "symbolizer",
     reward: RewardConfig | None = None,
     world: WorldConfig | None = None,
     **options: Any,
 ) -> dict[str, Any]:
-    """The JSON form of TrustNavEnv's arguments (what a run directory's config stores)."""
+    """The JSON form of TrustNavEnv's arguments (what a run directory's config stores). The reward defaults
+    to :func:`default_reward` of the mode and the split to "train" (evaluation takes "heldout")."""
     get_profile(profile)
     return {
         "profile": profile,
         "mode": mode,
         "hearing": hearing,
-        "reward": asdict(reward or RewardConfig()),
+        "reward": asdict(reward or default_reward(mode)),
         "world": asdict(world or WorldConfig()),
+        "split": "train",
         **options,
     }
 

@@ -14,11 +14,37 @@ import random
 from collections import deque
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 from lang2sym.floorplan import HEADINGS, FloorPlan
 
 # Quarter turns clockwise of each egocentric symbol; U* turns like U.
 QUARTER_TURNS = {"U": 0, "U*": 0, "R": 1, "D": 2, "L": 3}
+
+
+class Segment(NamedTuple):
+    """A directed corridor a -> b: its length (m) and unit direction."""
+
+    length: float
+    ux: float
+    uy: float
+
+
+class Leg(NamedTuple):
+    """One straight piece of a walker's trajectory: from time t0 to t1, starting at (x0, y0) with velocity
+    (vx, vy), along the corridor from node ``start`` to node ``end``."""
+
+    t0: float
+    t1: float
+    x0: float
+    y0: float
+    vx: float
+    vy: float
+    start: int
+    end: int
+
+    def position(self, t: float) -> tuple[float, float]:
+        return self.x0 + self.vx * (t - self.t0), self.y0 + self.vy * (t - self.t0)
 
 
 @dataclass(frozen=True)
@@ -71,15 +97,15 @@ class World:
         for place, node in plan.places.items():
             self.places_at.setdefault(self.index[node], []).append(place)
         # a walker arriving at b from a goes on to one of onward[a][b] (back to a only at a dead end); legs
-        # are precomputed per directed corridor: leg[a][b] = (length, unit x, unit y)
+        # are precomputed per directed corridor: leg[a][b] = Segment(length, unit x, unit y)
         self.onward = [[[] for _ in range(n)] for _ in range(n)]
-        self.leg: list[dict[int, tuple[float, float, float]]] = [{} for _ in range(n)]
+        self.leg: list[dict[int, Segment]] = [{} for _ in range(n)]
         for b in range(n):
             out = [c for c in self.next_node[b] if c >= 0]
             for c in out:
                 length = self.distance(b, c)
                 (bx, by), (cx, cy) = self.pos[b], self.pos[c]
-                self.leg[b][c] = (length, (cx - bx) / length, (cy - by) / length)
+                self.leg[b][c] = Segment(length, (cx - bx) / length, (cy - by) / length)
             for a in out:
                 self.onward[a][b] = [c for c in out if c != a] or [a]
         # corridors once each, with their lengths, for spawning bystanders uniformly along them
@@ -133,7 +159,7 @@ _MASK64 = (1 << 64) - 1
 
 
 class Walker:
-    """A bystander's motion: legs (t0, t1, x0, y0, vx, vy, from_node, to_node), generated lazily.
+    """A bystander's motion: a queue of :class:`Leg` records, generated lazily.
 
     Each walker draws its turns from its own 64-bit linear congruential stream (``state``): cheap to seed
     per episode, and independent of the robot and of the other walkers.
@@ -146,20 +172,12 @@ class Walker:
         self.world, self.state, self.speed = world, state & _MASK64, speed
         length, ux, uy = world.leg[a][b]
         ax, ay = world.pos[a]
-        first = (
-            0.0,
-            (length - offset) / speed,
-            ax + ux * offset,
-            ay + uy * offset,
-            ux * speed,
-            uy * speed,
-            a,
-            b,
-        )
-        self.legs = deque([first])
+        first = Leg(0.0, (length - offset) / speed, ax + ux * offset, ay + uy * offset, ux * speed, uy * speed, a, b)
+        self.legs: deque[Leg] = deque([first])
 
     def _extend(self) -> None:
-        _, t1, _, _, _, _, a, b = self.legs[-1]
+        last = self.legs[-1]
+        t1, a, b = last.t1, last.start, last.end
         options = self.world.onward[a][b]
         if len(options) > 1:
             self.state = (self.state * 6364136223846793005 + 1442695040888963407) & _MASK64
@@ -169,26 +187,25 @@ class Walker:
         length, ux, uy = self.world.leg[b][c]
         bx, by = self.world.pos[b]
         speed = self.speed
-        self.legs.append((t1, t1 + length / speed, bx, by, ux * speed, uy * speed, b, c))
+        self.legs.append(Leg(t1, t1 + length / speed, bx, by, ux * speed, uy * speed, b, c))
 
     def forget_before(self, t: float) -> None:
         """Drop legs that ended before time ``t`` (time in the simulation only runs forward)."""
         legs = self.legs
-        while legs[0][1] <= t:
+        while legs[0].t1 <= t:
             if len(legs) == 1:
                 self._extend()
             legs.popleft()
 
     def position(self, t: float) -> tuple[float, float]:
         self.forget_before(t)
-        t0, _, x0, y0, vx, vy, _, _ = self.legs[0]
-        return x0 + vx * (t - t0), y0 + vy * (t - t0)
+        return self.legs[0].position(t)
 
     def corridor(self, t: float) -> tuple[int, int]:
         """The (from, to) nodes of the corridor the walker is in at time ``t``."""
         self.forget_before(t)
         leg = self.legs[0]
-        return leg[6], leg[7]
+        return leg.start, leg.end
 
     def first_meeting(
         self, x: float, y: float, vx: float, vy: float, t0: float, t1: float, r: float
@@ -201,7 +218,8 @@ class Walker:
         while True:
             if i == len(self.legs):
                 self._extend()
-            lt0, lt1, wx, wy, wvx, wvy, _, _ = self.legs[i]
+            leg = self.legs[i]
+            lt0, lt1, wx, wy, wvx, wvy = leg.t0, leg.t1, leg.x0, leg.y0, leg.vx, leg.vy
             if lt0 >= t1:
                 return math.inf
             lo = lt0 if lt0 > t0 else t0

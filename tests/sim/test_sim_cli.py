@@ -71,7 +71,8 @@ def test_train_saves_model_config_and_logs(run_dir):
         and config["ppo"]["n_envs"] == 4
         and config["ppo"]["learning_rate"] == 1e-3
     )
-    assert config["env"]["reward"]["w_o"] == 0.5 and config["utterances_symbolized"] > 0
+    assert config["env"]["reward"]["scheme"] == "calibrated" and config["utterances_symbolized"] > 0
+    assert config["env"]["split"] == "train" and config["env"]["memory"] is True
     header = (run_dir / "training_log.csv").read_text().splitlines()[0]
     assert header.split(",") == list(LOG_FIELDS)
     rows = read_log(run_dir / "training_log.csv")
@@ -85,15 +86,23 @@ def test_evaluate_a_trained_run_as_json(run_dir):
     result = sim("evaluate", "--policy", str(run_dir), "--episodes", "20", "--json")
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
-    assert list(report) == list(METRICS) and report["episodes"] == 20
-    assert 0.0 <= report["success_rate"] <= 1.0
+    assert list(report) == [*METRICS, "success_interval", "seeds", "trust"] and report["episodes"] == 20
+    assert 0.0 <= report["success_interval"][0] <= report["success_rate"] <= report["success_interval"][1]
+    assert set(report["trust"]) >= {
+        "follow_rate_right",
+        "follow_rate_wrong",
+        "follow_rate_low_tau_h",
+        "auc_follow_right",
+        "corr_tau_r_tau_h",
+    }
     other = sim(
         "evaluate", "--policy", str(run_dir), "--episodes", "5", "--profile", "mall", "--mode", "paper"
     )
-    assert other.exit_code == 0 and "learned on mall (mode paper, hearing symbolizer)" in other.stdout
+    assert other.exit_code == 0
+    assert "learned on mall (mode paper, hearing symbolizer, split heldout)" in other.stdout
     argmax = sim("evaluate", "--policy", str(run_dir), "--episodes", "20", "--json", "--decode", "argmax")
     assert argmax.exit_code == 0, argmax.output
-    assert list(json.loads(argmax.stdout)) == list(METRICS)
+    assert list(json.loads(argmax.stdout))[: len(METRICS)] == list(METRICS)
     bad = sim("evaluate", "--policy", str(run_dir), "--episodes", "2", "--decode", "sample")
     assert bad.exit_code == 2 and "--decode must be one of outcome, argmax, got 'sample'" in bad.stderr
     # a baseline ignores --decode, but a value that means nothing is still refused
@@ -107,8 +116,58 @@ def test_evaluate_a_baseline_as_a_table():
     )
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
-    assert lines[0] == "gullible on misleading (mode paper, hearing true)"
-    assert [line.split()[0] for line in lines[1:]] == list(METRICS)
+    assert lines[0] == "gullible on misleading (mode gated, hearing true, split heldout)"
+    assert [line.split()[0] for line in lines[1 : 1 + len(METRICS)]] == list(METRICS)
+    assert lines[1 + len(METRICS)].startswith("  success 95% interval")
+
+
+def test_evaluate_pools_seeds_and_reads_the_split_and_the_policy_seed(run_dir):
+    def report(*args):
+        result = sim("evaluate", "--episodes", "12", "--json", *args)
+        assert result.exit_code == 0, result.output
+        return json.loads(result.stdout)
+
+    one = report("--policy", str(run_dir))
+    two = report("--policy", str(run_dir), "--policy", str(run_dir))
+    assert two["seeds"] == 2 and two["success_rate"] == one["success_rate"]
+    assert two["trust"]["decisions"] == 2 * one["trust"]["decisions"]
+    heldout, train = report("--policy", "random"), report("--policy", "random", "--split", "train")
+    assert heldout != train
+    assert report("--policy", "random", "--policy-seed", "1") != heldout  # the policy's own stream
+    assert report("--policy", "random") == heldout  # and reproducible
+
+
+def test_ablate_reports_normal_constant_and_shuffled_with_intervals(run_dir):
+    result = sim("ablate", str(run_dir), "--profile", "office", "--episodes", "10", "--json")
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert list(report) == ["normal", "tau_h_constant", "tau_h_shuffled"]
+    for entry in report.values():
+        low, high = entry["success_interval"]
+        assert low <= entry["success_rate"] <= high
+    assert report["tau_h_constant"]["value"] == round(report["normal"]["mean_tau_h"], 4)
+    assert set(report["tau_h_shuffled"]["drop"]) == {"mean", "interval"}
+
+
+def test_ablate_retrain_adds_a_run_trained_without_tau_h(tmp_path):
+    run = tmp_path / "tiny"
+    trained = sim("train", "--profile", "office", "--timesteps", "512", "--n-envs", "2", "--out", str(run),
+                  "--no-progress")
+    assert trained.exit_code == 0, trained.output
+    result = sim("ablate", str(run), "--episodes", "4", "--retrain", "--json")
+    assert result.exit_code == 0, result.output
+    assert "retrained_without_tau_h" in json.loads(result.stdout)
+    config = json.loads((tmp_path / "tiny-no-tau_h" / "config.json").read_text())
+    assert config["env"]["tau_h_ablation"] == "constant:0.5" and config["seed"] == 0
+
+
+def test_replay_writes_the_gif_of_one_episode(run_dir, tmp_path):
+    out = tmp_path / "ep.gif"
+    result = sim("replay", str(run_dir), "--episode", "1", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert out.read_bytes()[:6] == b"GIF89a" and [p.name for p in tmp_path.iterdir()] == ["ep.gif"]
+    bad = sim("replay", str(run_dir), "--out", str(tmp_path / "ep.mp4"))
+    assert bad.exit_code == 2 and "only .gif" in bad.stderr
 
 
 def test_plot_draws_a_png(run_dir, tmp_path):

@@ -182,9 +182,9 @@ def test_interaction_terms():
     assert passed["reward_terms"]["r_i"] == cfg.r_nointer
 
 
-def test_following_earns_r_follow_plus_r_trust_and_right_distrust_r_optimal():
-    cfg = RewardConfig()
-    env = plus_env()
+def test_paper_scheme_pays_r_follow_plus_r_trust_and_right_distrust_r_optimal():
+    cfg = RewardConfig.paper()
+    env = plus_env(reward=cfg)
     env.place_bystanders([person(env, goal="east", familiarity=0.8)])  # wrong: U* to the east end
     act(env, "I")
     tau0 = env.tau[0]
@@ -196,6 +196,28 @@ def test_following_earns_r_follow_plus_r_trust_and_right_distrust_r_optimal():
     assert not distrust["followed"] and distrust["success"]
     assert distrust["reward_terms"]["r_s"] == cfg.r_optimal
     assert distrust["summary"]["mean_tau_r"] == pytest.approx(0.6)
+
+
+def test_calibrated_scheme_pays_for_trust_that_was_right_and_never_for_following_wrong_guidance():
+    cfg = RewardConfig()
+    assert cfg.scheme == "calibrated"
+    env = plus_env("gated")
+    env.place_bystanders([person(env, goal="east", familiarity=0.8)])  # U* to the east end: wrong at b
+    act(env, "I")
+    *_, first = act(env, "U", 0.0)  # at a, U leads to b, one corridor closer to north: right
+    assert first["decision"] == {"tau_h": pytest.approx(0.8, abs=1e-3), "tau_r": 0.0, "followed": True, "right": True}
+    assert first["reward_terms"]["r_s"] == pytest.approx(cfg.r_follow + cfg.w_c)
+    assert env.guided and env.symbols[env.ptr] == "U*"  # still current at b, where U leads away from north
+    follow_wrong = plus_env("gated")
+    follow_wrong.place_bystanders([person(follow_wrong, goal="east", familiarity=0.8)])
+    act(follow_wrong, "I")
+    act(follow_wrong, "U", 0.0)
+    *_, wrong = act(follow_wrong, "U", 0.0)  # follows U* on to c: wrong guidance, no r_follow
+    assert wrong["decision"]["followed"] and not wrong["decision"]["right"]
+    assert wrong["reward_terms"]["r_s"] == pytest.approx(-cfg.w_c)
+    *_, refuse = act(env, "L", 0.9)  # tau_h 0.8 < 0.9: L executed, the shortest way north, S[t] wrong
+    assert not refuse["decision"]["followed"] and not refuse["decision"]["right"] and refuse["success"]
+    assert refuse["reward_terms"]["r_s"] == pytest.approx(cfg.r_optimal + cfg.w_c)
 
 
 def test_gated_mode_executes_trusted_symbols_only():

@@ -28,7 +28,8 @@ def test_personalities_do_what_their_names_say():
     assert gullible["mean_tau_r"] == 0.0 and gullible["interactions"] > 0.5
     assert skeptical["interactions"] == 0 and skeptical["mean_tau_r"] is None
     assert gullible["success_rate"] > skeptical["success_rate"] > random_["success_rate"]
-    assert list(gullible) == list(METRICS) and gullible["episodes"] == 80
+    assert list(gullible)[: len(METRICS)] == list(METRICS) and gullible["episodes"] == 80
+    assert set(gullible) == {*METRICS, "success_interval", "trust"}
     assert evaluate(env, make_policy("threshold:0.5", 1), 20, seed=3)["mean_tau_r"] == pytest.approx(0.5)
 
 
