@@ -40,9 +40,9 @@ TUNING_SEED = 900_000
 def train_plan(args) -> list[tuple[str, str, int]]:
     """(profile, variant, seed) of every run of the grid."""
     plan = [("misleading", DEFAULT, s) for s in args.seeds]  # in order of need: the targets first
-    plan += [("misleading", NO_TAU_H, s) for s in args.seeds]
-    plan += [(p, DEFAULT, s) for p in ("office", "mall") for s in args.seeds]
-    plan += [("misleading", v, s) for v in LADDER[::-1] for s in args.seeds[: args.ladder_seeds]]
+    for s in args.seeds[: args.few_seeds]:  # seed by seed, so that a grid cut short has whole seeds
+        plan += [("misleading", NO_TAU_H, s), ("mall", DEFAULT, s), ("office", DEFAULT, s)]
+    plan += [("misleading", v, s) for v in args.ladder for s in args.seeds[: args.ladder_seeds]]
     return plan
 
 
@@ -69,10 +69,11 @@ def eval_plan(args, runs: Path, thresholds: dict) -> list[dict]:
                 tasks.append({"cell": [profile, variant, kind, seed], "policy": run, **extra})
     for profile in PROFILES:
         for mode in ("gated", "paper") if profile == "misleading" else ("gated",):
-            names = [*BASELINES, f"threshold:{thresholds[profile, mode]}"]
-            names += [f"threshold:{t}" for t in THRESHOLDS if t != thresholds[profile, mode]]
+            best = f"threshold:{thresholds[profile, mode]}"
+            names = [*BASELINES, best, *(f"threshold:{t}" for t in THRESHOLDS if t != thresholds[profile, mode])]
             for name in names:
-                for kind in ("heldout", "plan"):
+                on_plan = name in ("gullible", "oracle", best)
+                for kind in ("heldout", "plan") if on_plan else ("heldout",):
                     extra = where["heldout"] if kind == "heldout" else {
                         "split": "all", "floorplan": HELDOUT_PLANS[profile]}
                     tasks.append({"cell": [profile, f"{mode}:{name}", kind, 0], "policy": name,
@@ -96,18 +97,16 @@ def tune_task(task: dict) -> dict:
 def ablation_tasks(args, runs: Path) -> list[dict]:
     from lang2sym.sim.grid import run_name
 
-    seeds = args.seeds
-    return [{"variant": v, "runs": [str(runs / run_name("misleading", v, s)) for s in seeds],
-             "episodes": args.episodes} for v in (DEFAULT, "gated")
-            if v == DEFAULT or len(seeds[: args.ladder_seeds]) == len(seeds)]
+    return [{"variant": DEFAULT, "runs": [str(runs / run_name("misleading", DEFAULT, s)) for s in args.seeds],
+             "episodes": args.episodes, "retrained_seeds": args.seeds[: args.few_seeds]}]
 
 
 def ablate_task(task: dict) -> dict:
     from lang2sym.sim.ablation import ablation_report
     from lang2sym.sim.grid import run_name
 
-    retrained = [str(Path(r).parent / run_name("misleading", NO_TAU_H, int(r.rsplit("-s", 1)[1])))
-                 for r in task["runs"]] if task["variant"] == DEFAULT else None
+    parent = Path(task["runs"][0]).parent
+    retrained = [str(parent / run_name("misleading", NO_TAU_H, s)) for s in task["retrained_seeds"]]
     return ablation_report(task["runs"], task["episodes"], 0, retrained, split="heldout")
 
 
@@ -191,6 +190,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--timesteps", type=int, default=150_000)
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
     parser.add_argument("--ladder-seeds", type=int, default=2, help="seeds of the earlier variants")
+    parser.add_argument("--ladder", nargs="*", default=list(LADDER), help="the earlier variants to train")
+    parser.add_argument("--few-seeds", type=int, default=5,
+                        help="seeds of office, mall and the run without tau_h (the first of --seeds)")
     parser.add_argument("--episodes", type=int, default=300)
     parser.add_argument("--jobs", type=int, default=2, help="LocalCluster workers")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler")

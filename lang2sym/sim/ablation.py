@@ -88,11 +88,11 @@ def ablation_report(
             "seeds": report.get("seeds", 1),
             "trust": report["trust"],
         }
-        if name != "normal":
+        if name != "normal":  # the retrained runs pair with the first as many seeds of the normal ones
             n = len(retrained) if name == "retrained_without_tau_h" else len(run_dirs)
-            if n == len(run_dirs):
-                mean, low, high = bootstrap_difference(rows(normal, len(run_dirs)), rows(report, n))
-                entry["drop"] = {"mean": mean, "interval": [low, high]}
+            if n <= len(run_dirs):
+                mean, low, high = bootstrap_difference(rows(normal, len(run_dirs))[:n], rows(report, n))
+                entry["drop"] = {"mean": mean, "interval": [low, high], "seeds": n}
         out[name] = entry
     out["tau_h_constant"]["value"] = round(mean_tau_h, 4)
     return out

@@ -208,6 +208,7 @@ class TrustNavEnv(MotionMixin, gym.Env):
         self.last_outcome = 0.0  # +1 / -1: the last followed guidance ended closer / not closer; 0: none yet
         self.d_target = self.d_before = self._target_distance()
         self.last_text, self.last_event = "", "start"
+        self.last_action: tuple[str, float, dict | None] = ("", 0.0, None)  # move, tau_r, decision (frames)
         self.phase = "running"
         self.place_bystanders(
             spawn_bystanders(
@@ -295,6 +296,7 @@ class TrustNavEnv(MotionMixin, gym.Env):
             heading=HEADINGS[self.heading],
         )
         self.last_event = event
+        self.last_action = (info.get("move", ""), tau_r, info.get("decision"))
         if reached or truncated:
             info["summary"] = self.summary(reached)
             self.phase = "over"

@@ -69,7 +69,7 @@ def train_task(task: dict[str, Any]) -> dict[str, Any]:
 
     settings = PPOSettings(**task.get("ppo", {}))
     config = variant_config(task["profile"], task["variant"])
-    return train(task["out"], config, task["timesteps"], task["seed"], settings, progress=False)
+    return train(task["out"], config, task["timesteps"], task["seed"], settings, progress=False, random_log=False)
 
 
 def evaluation_env(
@@ -100,7 +100,9 @@ def evaluation_env(
     elif baseline:
         env_cfg = env_config(profile or "office", mode or "gated", hearing or "symbolizer")
     else:
-        raise ValueError(f"policy {policy!r} is neither a baseline nor a run directory")
+        raise ValueError(
+            f"unknown policy {policy!r}: neither a run directory nor a baseline ({', '.join(BASELINES)}, threshold:T)"
+        )
     if floorplan is not None:
         overrides["floorplan"] = floorplan
     if ablation is not None:

@@ -20,7 +20,7 @@ from lang2sym.floorplan import HEADINGS
 if TYPE_CHECKING:
     from lang2sym.sim.env import TrustNavEnv
 
-WIDTH, MAP_HEIGHT, PANEL_HEIGHT, MARGIN = 480, 300, 84, 16
+WIDTH, MAP_HEIGHT, PANEL_HEIGHT, MARGIN = 480, 300, 86, 16
 #: Unit steps (x, y) of the map directions N, E, S, W in image coordinates (y grows downwards).
 _STEP = ((0, -1), (1, 0), (0, 1), (-1, 0))
 
@@ -73,11 +73,19 @@ def draw(env: TrustNavEnv) -> np.ndarray:
     pen.line([(rx, ry), (rx + 11 * dx, ry + 11 * dy)], fill=(40, 80, 220), width=3)
     pen.line([(0, MAP_HEIGHT), (WIDTH, MAP_HEIGHT)], fill=(200, 200, 200))
     guidance = " ".join(f"{s}({t:.2f})" for s, t in zip(env.symbols[env.ptr :], env.tau[env.ptr :], strict=True))
+    target = world.places_at.get(env.target, [world.names[env.target]])[0]
+    move, tau_r, decision = env.last_action
+    did = f"{move} at tau_r {tau_r:.1f}" if move else "-"
+    if decision is not None:
+        did += (" (followed S[t], " if decision["followed"] else " (refused S[t], ") + (
+            "which was right)" if decision["right"] else "which was wrong)"
+        )
     lines = [
-        f"event {env.events}/{env.max_events}: {env.last_event}   target {world.names[env.target]}"
-        f"   N_G {env.n_g} (min {env.n_gmin})   asked {env.n_i}",
+        f"event {env.events}/{env.max_events}: {env.last_event}   target {target}   N_G {env.n_g} "
+        f"(min {env.n_gmin})   asked {env.n_i}",
+        f"did: {did}",
         f"guidance: {guidance or 'none'}",
-        *textwrap.wrap(f'heard: "{env.last_text}"' if env.last_text else "heard: nothing yet", 78)[:3],
+        *textwrap.wrap(f'heard: "{env.last_text}"' if env.last_text else "heard: nothing yet", 78)[:2],
     ]
     for k, line in enumerate(lines):
         pen.text((6, MAP_HEIGHT + 4 + 16 * k), line, fill=(0, 0, 0))

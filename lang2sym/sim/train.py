@@ -93,10 +93,11 @@ def train(
     seed: int = 0,
     settings: PPOSettings | None = None,
     progress: bool = True,
+    random_log: bool = True,
 ) -> dict[str, Any]:
     """Train PPO for ``timesteps`` steps on the env described by ``env`` (see :func:`env_config`); save the
-    model, config and training log in ``out``, plus a random-exploration log over as many steps. Returns
-    the saved config."""
+    model, config and training log in ``out``, plus (``random_log``) a random-exploration log over as many
+    steps. Returns the saved config."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
@@ -131,7 +132,8 @@ def train(
     buffer = io.BytesIO()
     model.save(buffer)
     write_bytes(out / MODEL, buffer.getvalue())
-    write_log(out / RANDOM_LOG, random_exploration(env, model.num_timesteps, seed))
+    if random_log:  # the plots' baseline; as many env steps again, so the results grid skips it
+        write_log(out / RANDOM_LOG, random_exploration(env, model.num_timesteps, seed))
     config = {
         "profile": env["profile"],
         "mode": env["mode"],

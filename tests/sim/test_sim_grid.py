@@ -23,7 +23,7 @@ def load_script():
 
 def tiny_args(runs: Path, serial: bool) -> argparse.Namespace:
     return argparse.Namespace(
-        timesteps=512, seeds=[0], ladder_seeds=1, episodes=3, jobs=2, scheduler=None, serial=serial,
+        timesteps=512, seeds=[0], ladder_seeds=1, ladder=["gated"], few_seeds=1, episodes=3, jobs=2, scheduler=None, serial=serial,
         runs_dir=runs, reuse=False, ppo={"n_envs": 2, "n_steps": 256, "batch_size": 128},
     )
 
