@@ -70,14 +70,28 @@ def eval_plan(args, runs: Path, thresholds: dict) -> list[dict]:
     for profile in PROFILES:
         for mode in ("gated", "paper") if profile == "misleading" else ("gated",):
             best = f"threshold:{thresholds[profile, mode]}"
-            names = [*BASELINES, best, *(f"threshold:{t}" for t in THRESHOLDS if t != thresholds[profile, mode])]
+            names = [
+                *BASELINES,
+                best,
+                *(f"threshold:{t}" for t in THRESHOLDS if t != thresholds[profile, mode]),
+            ]
             for name in names:
                 on_plan = name in ("gullible", "oracle", best)
                 for kind in ("heldout", "plan") if on_plan else ("heldout",):
-                    extra = where["heldout"] if kind == "heldout" else {
-                        "split": "all", "floorplan": HELDOUT_PLANS[profile]}
-                    tasks.append({"cell": [profile, f"{mode}:{name}", kind, 0], "policy": name,
-                                  "profile": profile, "mode": mode, **extra})
+                    extra = (
+                        where["heldout"]
+                        if kind == "heldout"
+                        else {"split": "all", "floorplan": HELDOUT_PLANS[profile]}
+                    )
+                    tasks.append(
+                        {
+                            "cell": [profile, f"{mode}:{name}", kind, 0],
+                            "policy": name,
+                            "profile": profile,
+                            "mode": mode,
+                            **extra,
+                        }
+                    )
     for task in tasks:
         task.update(episodes=args.episodes, seed=0, policy_seed=0)
     return tasks
@@ -88,8 +102,15 @@ def tune_task(task: dict) -> dict:
     from lang2sym.sim.grid import evaluate_one
 
     return {
-        str(t): evaluate_one(f"threshold:{t}", task["episodes"], TUNING_SEED, 0, profile=task["profile"],
-                             mode=task["mode"], split="train")["success_rate"]
+        str(t): evaluate_one(
+            f"threshold:{t}",
+            task["episodes"],
+            TUNING_SEED,
+            0,
+            profile=task["profile"],
+            mode=task["mode"],
+            split="train",
+        )["success_rate"]
         for t in THRESHOLDS
     }
 
@@ -97,8 +118,14 @@ def tune_task(task: dict) -> dict:
 def ablation_tasks(args, runs: Path) -> list[dict]:
     from lang2sym.sim.grid import run_name
 
-    return [{"variant": DEFAULT, "runs": [str(runs / run_name("misleading", DEFAULT, s)) for s in args.seeds],
-             "episodes": args.episodes, "retrained_seeds": args.seeds[: args.few_seeds]}]
+    return [
+        {
+            "variant": DEFAULT,
+            "runs": [str(runs / run_name("misleading", DEFAULT, s)) for s in args.seeds],
+            "episodes": args.episodes,
+            "retrained_seeds": args.seeds[: args.few_seeds],
+        }
+    ]
 
 
 def ablate_task(task: dict) -> dict:
@@ -111,8 +138,12 @@ def ablate_task(task: dict) -> dict:
 
 
 def print_trained(config: dict) -> None:
-    print(f"trained {config['profile']} {config['mode']} seed {config['seed']}: {config['train_seconds']:.0f} s",
-          time.strftime("%H:%M:%S"), flush=True)
+    print(
+        f"trained {config['profile']} {config['mode']} seed {config['seed']}: "
+        f"{config['train_seconds']:.0f} s",
+        time.strftime("%H:%M:%S"),
+        flush=True,
+    )
 
 
 def client_for(args):
@@ -140,19 +171,31 @@ def run_grid(args) -> dict:
         for profile, variant, seed in train_plan(args):
             out = runs / run_name(profile, variant, seed)
             if not (args.reuse and (out / "config.json").is_file()):
-                train.append({"out": str(out), "profile": profile, "variant": variant, "seed": seed,
-                              "timesteps": args.timesteps, "ppo": args.ppo})
+                train.append(
+                    {
+                        "out": str(out),
+                        "profile": profile,
+                        "variant": variant,
+                        "seed": seed,
+                        "timesteps": args.timesteps,
+                        "ppo": args.ppo,
+                    }
+                )
         started = time.perf_counter()
-        for config in run_tasks(train_task, train, client, report=print_trained):
-            pass
+        run_tasks(train_task, train, client, report=print_trained)
         combos = [(p, "gated") for p in PROFILES] + [("misleading", "paper")]
-        tuning = run_tasks(tune_task, [{"profile": p, "mode": m, "episodes": args.episodes} for p, m in combos],
-                           client)
+        tuning = run_tasks(
+            tune_task, [{"profile": p, "mode": m, "episodes": args.episodes} for p, m in combos], client
+        )
         rates = {f"{p}|{m}": r for (p, m), r in zip(combos, tuning, strict=True)}
-        thresholds = {(p, m): max(THRESHOLDS, key=lambda t: (r[str(t)], -t))
-                      for (p, m), r in zip(combos, tuning, strict=True)}
+        thresholds = {
+            (p, m): max(THRESHOLDS, key=lambda t: (r[str(t)], -t))
+            for (p, m), r in zip(combos, tuning, strict=True)
+        }
         tasks = eval_plan(args, runs, thresholds)
-        reports = run_tasks(evaluate_task, [{k: v for k, v in t.items() if k != "cell"} for t in tasks], client)
+        reports = run_tasks(
+            evaluate_task, [{k: v for k, v in t.items() if k != "cell"} for t in tasks], client
+        )
         ablations = run_tasks(ablate_task, ablation_tasks(args, runs), client)
         grid_seconds = time.perf_counter() - started
     finally:
@@ -163,6 +206,7 @@ def run_grid(args) -> dict:
     cells: dict[str, list] = {}
     for task, report in zip(tasks, reports, strict=True):
         profile, policy, kind, _ = task["cell"]
+        report["policy"] = task["policy"]  # the run directory, for the recorded command
         cells.setdefault(f"{profile}|{policy}|{kind}", []).append(report)
     out = {}
     for key, group in cells.items():
@@ -191,8 +235,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
     parser.add_argument("--ladder-seeds", type=int, default=2, help="seeds of the earlier variants")
     parser.add_argument("--ladder", nargs="*", default=list(LADDER), help="the earlier variants to train")
-    parser.add_argument("--few-seeds", type=int, default=5,
-                        help="seeds of office, mall and the run without tau_h (the first of --seeds)")
+    parser.add_argument(
+        "--few-seeds",
+        type=int,
+        default=5,
+        help="seeds of office, mall and the run without tau_h (the first of --seeds)",
+    )
     parser.add_argument("--episodes", type=int, default=300)
     parser.add_argument("--jobs", type=int, default=2, help="LocalCluster workers")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler")

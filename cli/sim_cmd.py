@@ -118,7 +118,9 @@ SplitOption = Annotated[
 ]
 FloorplanOption = Annotated[
     str | None,
-    typer.Option("--floorplan", help="Evaluate on this shipped floor plan instead (a held-out plan: --split all)."),
+    typer.Option(
+        "--floorplan", help="Evaluate on this shipped floor plan instead (a held-out plan: --split all)."
+    ),
 ]
 PolicySeedOption = Annotated[
     int, typer.Option("--policy-seed", help="Seed of a baseline's own random choices (not the episodes).")
@@ -174,7 +176,10 @@ def evaluate_command(
         typer.echo(json.dumps(report_json(report), indent=2))
         return
     names = reports[0]["policy"] + (f" x{len(reports)}" if len(reports) > 1 else "")
-    typer.echo(f"{names} on {env_cfg['profile']} (mode {env_cfg['mode']}, hearing {env_cfg['hearing']}, split {split})")
+    typer.echo(
+        f"{names} on {env_cfg['profile']} (mode {env_cfg['mode']}, hearing {env_cfg['hearing']}, "
+        f"split {split})"
+    )
     _print_report(report)
 
 
@@ -235,8 +240,12 @@ def plot_command(
 
 @sim_app.command("ablate")
 def ablate_command(
-    runs: Annotated[list[Path], typer.Argument(help="Run directories (one per training seed of one setting).")],
-    profile: Annotated[str | None, typer.Option("--profile", help=f"{PROFILE_HELP} (default: the run's).")] = None,
+    runs: Annotated[
+        list[Path], typer.Argument(help="Run directories (one per training seed of one setting).")
+    ],
+    profile: Annotated[
+        str | None, typer.Option("--profile", help=f"{PROFILE_HELP} (default: the run's).")
+    ] = None,
     episodes: Annotated[int, typer.Option("--episodes", min=1, help="Episodes per run.")] = 300,
     seed: Annotated[int, typer.Option("--seed", help="Episode i uses env seed SEED + i.")] = 0,
     split: SplitOption = "heldout",
@@ -244,7 +253,8 @@ def ablate_command(
         bool,
         typer.Option(
             "--retrain",
-            help="Also train each run again with tau_h held at 0.5 (same settings and seed, into DIR-no-tau_h; "
+            help="Also train each run again with tau_h held at 0.5 (same settings and seed, into "
+            "DIR-no-tau_h; "
             "an existing one is reused) and evaluate it.",
         ),
     ] = False,
@@ -263,7 +273,9 @@ def ablate_command(
         retrained = [_retrain_without_tau_h(run) for run in runs] if retrain else None
         if retrained_runs:
             retrained = [str(r) for r in retrained_runs]
-        report = ablation_report([str(r) for r in runs], episodes, seed, retrained, profile=profile, split=split)
+        report = ablation_report(
+            [str(r) for r in runs], episodes, seed, retrained, profile=profile, split=split
+        )
     except (RunError, ValueError) as exc:
         fail(str(exc))
     if as_json:
@@ -272,7 +284,11 @@ def ablate_command(
     for name, entry in report.items():
         low, high = entry["success_interval"]
         drop = entry.get("drop")
-        shown = "" if drop is None else f"   drop {drop['mean']:+.3f} ({drop['interval'][0]:+.3f}..{drop['interval'][1]:+.3f})"
+        shown = (
+            ""
+            if drop is None
+            else f"   drop {drop['mean']:+.3f} ({drop['interval'][0]:+.3f}..{drop['interval'][1]:+.3f})"
+        )
         typer.echo(f"{name:<26} success {entry['success_rate']:.3f} ({low:.3f}-{high:.3f}){shown}")
 
 

@@ -29,7 +29,9 @@ def parse_ablation(spec: str | None) -> tuple[str | None, float]:
             value = -1.0
         if 0.0 <= value <= 1.0:
             return "constant", value
-    raise ValueError(f"tau_h_ablation must be None, 'shuffled' or 'constant:V' with V in [0, 1], got {spec!r}")
+    raise ValueError(
+        f"tau_h_ablation must be None, 'shuffled' or 'constant:V' with V in [0, 1], got {spec!r}"
+    )
 
 
 class TauHAblation:

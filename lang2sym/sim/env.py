@@ -10,11 +10,11 @@ import gymnasium as gym
 import numpy as np
 
 from lang2sym.floorplan import HEADINGS, FloorPlan
+from lang2sym.sim.ablation import TauHAblation
 from lang2sym.sim.bystanders import Bystander, Hearing, HearingMode, spawn_bystanders
+from lang2sym.sim.motion import MotionMixin
 from lang2sym.sim.profiles import Profile, get_profile
 from lang2sym.sim.rewards import RewardConfig, arrival_rewards, interaction_reward, symbol_reward
-from lang2sym.sim.ablation import ABLATIONS, TauHAblation
-from lang2sym.sim.motion import MotionMixin
 from lang2sym.sim.scenarios import SPLITS, in_split, n_gmin, own_scenario, span, start_choices, worlds_for
 from lang2sym.sim.spaces import CORRIDOR_BRANCHES, N_ACTIONS, SYMBOL_MOVE, TAU_LEVELS, Move, ObsLayout
 from lang2sym.sim.world import QUARTER_TURNS, WorldConfig
@@ -70,7 +70,11 @@ class TrustNavEnv(MotionMixin, gym.Env):
     | N_G | 1 | gateways crossed / max_events |
     | D_h | 1 | distance to the nearest bystander not yet asked / (4 ask_radius), clipped to 1 |
     | D_t | 1 | straight-line distance to the target / plan span (clipped to 1) |
-    | memory (``memory=True``) | 3 | how earlier guidance turned out: progress towards the target over the last event, progress since the current guidance was heard (0 without guidance), and the outcome of the last guidance that was followed and ended (+1 closer, -1 not closer, 0 none yet); progress in units of 20 m, clipped to [-1, 1] |
+    | memory (``memory=True``) | 3 | how earlier guidance turned out (below) |
+
+    The memory values: progress towards the target over the last event, progress since the current
+    guidance was heard (0 without guidance), and the outcome of the last guidance that was followed and
+    ended (+1 closer, -1 not closer, 0 none yet); progress in units of 20 m, clipped to [-1, 1].
 
     With ``encoding="scalar"`` S is l_max codes (L R U D U* = 0.2 ... 1.0, 0 = empty: the paper's scalar
     codes); ``branches=False`` drops the branch bits.
@@ -82,8 +86,10 @@ class TrustNavEnv(MotionMixin, gym.Env):
 
     | scheme | followed S[t], right | followed S[t], wrong | not followed |
     |--------|----------------------|----------------------|--------------|
-    | calibrated (default) | r_follow + w_c | -w_c | +w_c if S[t] wrong, -w_c if right; + r_optimal on a shortest path |
-    | paper (reproduction) | r_follow - w_o abs(tau_h[t] - tau_r) | the same | r_optimal on a shortest path |
+    | calibrated (default) | r_follow + w_c | -w_c | +w_c if S[t] wrong, else -w_c; + r_optimal (*) |
+    | paper (reproduction) | r_follow - w_o abs(tau_h[t] - tau_r) | the same | r_optimal (*) |
+
+    (*) if the executed move is on a shortest path.
 
     S[t] is *right* when its move leads one corridor closer to the target. ``info["reward_terms"]`` has
     each term, ``info["why"]`` the reason for each non-zero one, and ``info["decision"]`` (at a gateway with
@@ -424,7 +430,7 @@ class TrustNavEnv(MotionMixin, gym.Env):
         }
 
     def render(self):
-        """"ansi": one line of text; "rgb_array": an image (``render.draw``); None without a render_mode."""
+        """ "ansi": one line of text; "rgb_array": an image (``render.draw``); None without a render_mode."""
         if self.render_mode is None:
             return None
         from lang2sym.sim import render

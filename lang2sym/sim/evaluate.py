@@ -84,7 +84,9 @@ def pooled(reports: list[dict[str, Any]]) -> dict[str, Any]:
         raise ValueError(f"pooled reports must have the same episodes, got {sorted(episodes)}")
     summaries = [s for r in reports for s in r["per_episode"]]
     report = summarize(summaries)
-    report["success_interval"] = bootstrap_mean([[float(s["success"]) for s in r["per_episode"]] for r in reports])
+    report["success_interval"] = bootstrap_mean(
+        [[float(s["success"]) for s in r["per_episode"]] for r in reports]
+    )
     report["seeds"] = len(reports)
     report["per_episode"] = summaries
     return report

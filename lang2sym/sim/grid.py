@@ -33,12 +33,32 @@ class Variant:
 VARIANTS = {
     v.name: v
     for v in (
-        Variant("paper", "paper", "paper", about="the paper's setup: mode paper, paper reward (reproduction)"),
-        Variant("gated-paper-reward", "gated", "paper", about="mode gated with the paper reward (last turn's)"),
+        Variant(
+            "paper", "paper", "paper", about="the paper's setup: mode paper, paper reward (reproduction)"
+        ),
+        Variant(
+            "gated-paper-reward", "gated", "paper", about="mode gated with the paper reward (last turn's)"
+        ),
         Variant("gated", "gated", "calibrated", about="mode gated, calibrated trust reward"),
-        Variant("gated-memory", "gated", "calibrated", True, about="gated, calibrated reward, memory features"),
-        Variant("gated-memory-no-tau_h", "gated", "calibrated", True, NO_TAU_H, about="the same, tau_h held at 0.5"),
-        Variant("gated-no-tau_h", "gated", "calibrated", False, NO_TAU_H, about="gated, calibrated, tau_h held at 0.5"),
+        Variant(
+            "gated-memory", "gated", "calibrated", True, about="gated, calibrated reward, memory features"
+        ),
+        Variant(
+            "gated-memory-no-tau_h",
+            "gated",
+            "calibrated",
+            True,
+            NO_TAU_H,
+            about="the same, tau_h held at 0.5",
+        ),
+        Variant(
+            "gated-no-tau_h",
+            "gated",
+            "calibrated",
+            False,
+            NO_TAU_H,
+            about="gated, calibrated, tau_h held at 0.5",
+        ),
     )
 }
 
@@ -69,7 +89,9 @@ def train_task(task: dict[str, Any]) -> dict[str, Any]:
 
     settings = PPOSettings(**task.get("ppo", {}))
     config = variant_config(task["profile"], task["variant"])
-    return train(task["out"], config, task["timesteps"], task["seed"], settings, progress=False, random_log=False)
+    return train(
+        task["out"], config, task["timesteps"], task["seed"], settings, progress=False, random_log=False
+    )
 
 
 def evaluation_env(
@@ -101,7 +123,8 @@ def evaluation_env(
         env_cfg = env_config(profile or "office", mode or "gated", hearing or "symbolizer")
     else:
         raise ValueError(
-            f"unknown policy {policy!r}: neither a run directory nor a baseline ({', '.join(BASELINES)}, threshold:T)"
+            f"unknown policy {policy!r}: neither a run directory nor a baseline "
+            f"({', '.join(BASELINES)}, threshold:T)"
         )
     if floorplan is not None:
         overrides["floorplan"] = floorplan
@@ -162,8 +185,19 @@ def evaluate_task(task: dict[str, Any]) -> dict[str, Any]:
     """:func:`evaluate_one` with the keyword arguments in ``task``; keeps only what pooling needs."""
     report = evaluate_one(**task)
     report["per_episode"] = [
-        {k: s[k] for k in ("success", "reward", "extra_gateways", "interactions", "guided_decisions",
-                           "mean_tau_r", "mean_tau_h", "decisions")}
+        {
+            k: s[k]
+            for k in (
+                "success",
+                "reward",
+                "extra_gateways",
+                "interactions",
+                "guided_decisions",
+                "mean_tau_r",
+                "mean_tau_h",
+                "decisions",
+            )
+        }
         for s in report["per_episode"]
     ]
     return report

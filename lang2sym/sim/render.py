@@ -49,7 +49,8 @@ def draw(env: TrustNavEnv) -> np.ndarray:
     world = env.world
     xs, ys = [p[0] for p in world.pos], [p[1] for p in world.pos]
     scale = min(
-        (WIDTH - 2 * MARGIN) / max(1.0, max(xs) - min(xs)), (MAP_HEIGHT - 2 * MARGIN) / max(1.0, max(ys) - min(ys))
+        (WIDTH - 2 * MARGIN) / max(1.0, max(xs) - min(xs)),
+        (MAP_HEIGHT - 2 * MARGIN) / max(1.0, max(ys) - min(ys)),
     )
 
     def at(x: float, y: float) -> tuple[float, float]:
@@ -72,7 +73,9 @@ def draw(env: TrustNavEnv) -> np.ndarray:
     dx, dy = _STEP[env.heading]
     pen.line([(rx, ry), (rx + 11 * dx, ry + 11 * dy)], fill=(40, 80, 220), width=3)
     pen.line([(0, MAP_HEIGHT), (WIDTH, MAP_HEIGHT)], fill=(200, 200, 200))
-    guidance = " ".join(f"{s}({t:.2f})" for s, t in zip(env.symbols[env.ptr :], env.tau[env.ptr :], strict=True))
+    guidance = " ".join(
+        f"{s}({t:.2f})" for s, t in zip(env.symbols[env.ptr :], env.tau[env.ptr :], strict=True)
+    )
     target = world.places_at.get(env.target, [world.names[env.target]])[0]
     move, tau_r, decision = env.last_action
     did = f"{move} at tau_r {tau_r:.1f}" if move else "-"

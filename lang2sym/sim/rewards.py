@@ -46,7 +46,9 @@ class RewardConfig:
 
     def __post_init__(self) -> None:
         if self.scheme not in REWARD_SCHEMES:
-            raise ValueError(f"RewardConfig.scheme must be one of {', '.join(REWARD_SCHEMES)}, got {self.scheme!r}")
+            raise ValueError(
+                f"RewardConfig.scheme must be one of {', '.join(REWARD_SCHEMES)}, got {self.scheme!r}"
+            )
 
     @classmethod
     def paper(cls, **changes) -> RewardConfig:

@@ -11,7 +11,6 @@ from lang2sym.floorplan import HEADINGS, FloorPlan
 from lang2sym.sim.profiles import Profile
 from lang2sym.sim.world import World, world_for
 
-
 #: Which scenarios an env draws from: the training share, the held-out share, or both.
 SPLITS = ("train", "heldout", "all")
 #: One (floor plan, {start, target}) pair in HELDOUT_EVERY is held out, both ways and every start heading.
@@ -19,7 +18,7 @@ HELDOUT_EVERY = 5
 
 
 def split_of(plan: str, start: str, target: str) -> str:
-    """"heldout" or "train" for a (floor plan, start node, target node). A CRC-32 of the names of the plan
+    """ "heldout" or "train" for a (floor plan, start node, target node). A CRC-32 of the names of the plan
     and of the unordered pair, so A -> B and B -> A fall together, the split is the same in every process,
     and it does not move when other plans or pairs are added."""
     a, b = sorted((start, target))

@@ -172,7 +172,9 @@ class Walker:
         self.world, self.state, self.speed = world, state & _MASK64, speed
         length, ux, uy = world.leg[a][b]
         ax, ay = world.pos[a]
-        first = Leg(0.0, (length - offset) / speed, ax + ux * offset, ay + uy * offset, ux * speed, uy * speed, a, b)
+        first = Leg(
+            0.0, (length - offset) / speed, ax + ux * offset, ay + uy * offset, ux * speed, uy * speed, a, b
+        )
         self.legs: deque[Leg] = deque([first])
 
     def _extend(self) -> None:

@@ -146,13 +146,23 @@ def test_ablate_reports_normal_constant_and_shuffled_with_intervals(run_dir):
         low, high = entry["success_interval"]
         assert low <= entry["success_rate"] <= high
     assert report["tau_h_constant"]["value"] == round(report["normal"]["mean_tau_h"], 4)
-    assert set(report["tau_h_shuffled"]["drop"]) == {"mean", "interval"}
+    assert set(report["tau_h_shuffled"]["drop"]) == {"mean", "interval", "seeds"}
 
 
 def test_ablate_retrain_adds_a_run_trained_without_tau_h(tmp_path):
     run = tmp_path / "tiny"
-    trained = sim("train", "--profile", "office", "--timesteps", "512", "--n-envs", "2", "--out", str(run),
-                  "--no-progress")
+    trained = sim(
+        "train",
+        "--profile",
+        "office",
+        "--timesteps",
+        "512",
+        "--n-envs",
+        "2",
+        "--out",
+        str(run),
+        "--no-progress",
+    )
     assert trained.exit_code == 0, trained.output
     result = sim("ablate", str(run), "--episodes", "4", "--retrain", "--json")
     assert result.exit_code == 0, result.output

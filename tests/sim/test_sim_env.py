@@ -205,7 +205,12 @@ def test_calibrated_scheme_pays_for_trust_that_was_right_and_never_for_following
     env.place_bystanders([person(env, goal="east", familiarity=0.8)])  # U* to the east end: wrong at b
     act(env, "I")
     *_, first = act(env, "U", 0.0)  # at a, U leads to b, one corridor closer to north: right
-    assert first["decision"] == {"tau_h": pytest.approx(0.8, abs=1e-3), "tau_r": 0.0, "followed": True, "right": True}
+    assert first["decision"] == {
+        "tau_h": pytest.approx(0.8, abs=1e-3),
+        "tau_r": 0.0,
+        "followed": True,
+        "right": True,
+    }
     assert first["reward_terms"]["r_s"] == pytest.approx(cfg.r_follow + cfg.w_c)
     assert env.guided and env.symbols[env.ptr] == "U*"  # still current at b, where U leads away from north
     follow_wrong = plus_env("gated")

@@ -23,8 +23,18 @@ def load_script():
 
 def tiny_args(runs: Path, serial: bool) -> argparse.Namespace:
     return argparse.Namespace(
-        timesteps=512, seeds=[0], ladder_seeds=1, ladder=["gated"], few_seeds=1, episodes=3, jobs=2, scheduler=None, serial=serial,
-        runs_dir=runs, reuse=False, ppo={"n_envs": 2, "n_steps": 256, "batch_size": 128},
+        timesteps=512,
+        seeds=[0],
+        ladder_seeds=1,
+        ladder=["gated"],
+        few_seeds=1,
+        episodes=3,
+        jobs=2,
+        scheduler=None,
+        serial=serial,
+        runs_dir=runs,
+        reuse=False,
+        ppo={"n_envs": 2, "n_steps": 256, "batch_size": 128},
     )
 
 
@@ -35,6 +45,10 @@ def test_the_grid_gives_the_same_results_serially_and_on_dask(tmp_path):
     assert serial["cells"].keys() == dask["cells"].keys() and len(serial["cells"]) > 20
     for key, cell in serial["cells"].items():
         other = dask["cells"][key]
-        assert (cell["success"], cell["reward"], cell["trust"]) == (other["success"], other["reward"], other["trust"]), key
+        assert (cell["success"], cell["reward"], cell["trust"]) == (
+            other["success"],
+            other["reward"],
+            other["trust"],
+        ), key
     assert serial["thresholds"] == dask["thresholds"] and serial["ablation"] == dask["ablation"]
     assert {"misleading|gated-memory|heldout", "misleading|gated:gullible|plan"} <= serial["cells"].keys()

@@ -20,15 +20,17 @@ from lang2sym.sim.stats import bootstrap_difference, bootstrap_mean, roc_auc, tr
 
 def scenario_names(env: TrustNavEnv) -> set[tuple[str, str, str]]:
     return {
-        (w.plan.name, w.names[s], w.names[t]) for w, choices in zip(env.worlds, env.scenarios, strict=True)
+        (w.plan.name, w.names[s], w.names[t])
+        for w, choices in zip(env.worlds, env.scenarios, strict=True)
         for s, _, t in choices
     }
 
 
 @pytest.mark.parametrize("profile", sorted(PROFILES))
 def test_train_and_heldout_scenarios_are_disjoint_and_cover_all(profile):
-    train, heldout, every = (scenario_names(TrustNavEnv(profile, split=s, hearing="true")) for s in
-                             ("train", "heldout", "all"))
+    train, heldout, every = (
+        scenario_names(TrustNavEnv(profile, split=s, hearing="true")) for s in ("train", "heldout", "all")
+    )
     assert train and heldout and not train & heldout and train | heldout == every
     assert 0.1 < len(heldout) / len(every) < 0.35  # one pair in 5, give or take the hash
     for plan, start, target in heldout:  # both ways of a pair fall together
@@ -63,10 +65,14 @@ def test_make_vec_env_with_the_id_works():
 
 def test_reset_options_run_a_scenario_of_your_own():
     env = TrustNavEnv("office", hearing="true")
-    _, info = env.reset(seed=1, options={"scenario": {"start": "stairs_west", "target": "ceo_office", "heading": "E"}})
+    _, info = env.reset(
+        seed=1, options={"scenario": {"start": "stairs_west", "target": "ceo_office", "heading": "E"}}
+    )
     plan = env.world.plan
-    assert (env.start, env.target) == (env.world.index[plan.node_of("stairs_west")],
-                                       env.world.index[plan.node_of("ceo_office")])
+    assert (env.start, env.target) == (
+        env.world.index[plan.node_of("stairs_west")],
+        env.world.index[plan.node_of("ceo_office")],
+    )
     assert info["heading"] == "E"
     with pytest.raises(ValueError, match="no node or place 'attic'"):
         env.reset(options={"scenario": {"start": "attic", "target": "ceo_office"}})
@@ -92,13 +98,16 @@ def test_step_before_reset_and_after_the_end_is_a_clear_error():
     env.step(0)  # a new episode steps again
 
 
-@pytest.mark.parametrize("move, tau_r, message", [
-    ("Q", 0.5, "move must be one of L, R, U, D, I, got 'Q'"),
-    (7, 0.5, "move must be in 0..4"),
-    ("I", 2.0, r"tau_r must lie in \[0, 0.9\]"),
-    ("I", -0.1, "tau_r must lie"),
-    ("I", math.nan, "tau_r must lie"),
-])
+@pytest.mark.parametrize(
+    "move, tau_r, message",
+    [
+        ("Q", 0.5, "move must be one of L, R, U, D, I, got 'Q'"),
+        (7, 0.5, "move must be in 0..4"),
+        ("I", 2.0, r"tau_r must lie in \[0, 0.9\]"),
+        ("I", -0.1, "tau_r must lie"),
+        ("I", math.nan, "tau_r must lie"),
+    ],
+)
 def test_encode_action_refuses_what_it_cannot_encode(move, tau_r, message):
     with pytest.raises(ValueError, match=message):
         encode_action(move, tau_r)
@@ -208,4 +217,6 @@ def test_roc_auc_and_trust_metrics():
     m = trust_metrics(decisions)
     assert m["follow_rate_right"] == 1.0 and m["follow_rate_wrong"] == 0.5
     assert m["follow_rate_low_tau_h"] == 0.5 and m["auc_follow_right"] == 0.75 and m["decisions"] == 4
-    assert m["corr_tau_r_tau_h"] == pytest.approx(np.corrcoef([0.1, 0.5, 0.1, 0.5], [0.9, 0.2, 0.25, 0.8])[0, 1])
+    assert m["corr_tau_r_tau_h"] == pytest.approx(
+        np.corrcoef([0.1, 0.5, 0.1, 0.5], [0.9, 0.2, 0.25, 0.8])[0, 1]
+    )
