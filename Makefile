@@ -23,7 +23,7 @@ APT    := espeak-ng sox asterisk-core-sounds-en-wav alsa-utils
 SPACY_LOWEST := 3.7.5
 LOW    := .venv-spacy-lowest
 LOW_TESTS := tests/pipeline/test_components.py tests/pipeline/test_spacy_native.py tests/symbolizer/test_golden.py \
-  tests/pipeline/test_rule_scope.py tests/symbolizer/test_api.py
+  tests/rules/test_rule_scope.py tests/pipeline/test_api.py
 
 .PHONY: demo test test-spacy-lowest lint bench sim-results system-deps clean
 
@@ -55,6 +55,7 @@ demo: $(DEMO_STAMP)
 	$(VENV)/bin/lang2sym symbolize "go straight and, uh, I think it's the second left" --format table
 	$(VENV)/bin/lang2sym symbolize --input datasets/examples/guidance.txt --output demo.jsonl
 	$(VENV)/bin/lang2sym analyze datasets/examples/guidance.wav --transcript "Go straight down the hall, then take the second left." --format table
+	@echo "(development data: the rules were written while reading these entries; held-out scores: docs/dataset.md)"
 	$(VENV)/bin/lang2sym dataset eval --split test --origin written
 
 lint: $(STAMP)

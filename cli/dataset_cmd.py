@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from .errors import fail
+from .output import check_outputs
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -30,6 +31,17 @@ DataOption = Annotated[
 
 def _where(path: Path | None) -> str:
     return str(path) if path is not None else "the shipped dataset"
+
+
+def _dataset_files(path: Path | None) -> list[Path]:
+    """What a command reading the dataset at ``path`` reads (a folder stands for its files), so that no
+    output replaces it: the shipped data too, which is a folder of the checkout in an editable install."""
+    from lang2sym.datasets.reading import data_root
+
+    if path is not None:
+        return [path]
+    root = Path(str(data_root()))
+    return [root] if root.is_dir() else []
 
 
 # -- validate ----------------------------------------------------------------------------------------------
@@ -179,6 +191,38 @@ def _numbers(values: list[float]) -> str:
     return "[" + " ".join(f"{v:g}" for v in values) + "]"
 
 
+# -- list --------------------------------------------------------------------------------------------------
+@dataset_app.command(name="list")
+def list_entries(
+    split: Annotated[str, typer.Option(help="train, dev, test or all.")] = "all",
+    origin: Annotated[str | None, typer.Option(help="Only written or only template entries.")] = None,
+    path: DataOption = None,
+) -> None:
+    """List the entries: id, split, origin, floor plan and the start of the text (ids for `dataset show`)."""
+    from lang2sym import datasets as ds
+
+    if split != "all" and split not in ds.SPLITS:
+        fail(f"--split {split!r} is not one of {', '.join(ds.SPLITS)}, all")
+    if origin is not None and origin not in ds.ORIGINS:
+        fail(f"--origin {origin!r} is not one of {', '.join(ds.ORIGINS)}")
+    try:
+        df = ds.load(None if split == "all" else split, path)
+    except ds.DatasetError as exc:
+        fail(str(exc))
+    if origin is not None:
+        df = df[df["origin"] == origin]
+    lines = [
+        "\t".join((str(row.id), str(row.split), str(row.origin), str(row.floorplan), _shortened(row.text)))
+        for row in df.itertuples()
+    ]
+    typer.echo("\n".join(lines) if lines else "(no entries)")
+
+
+def _shortened(text: str, width: int = 60) -> str:
+    flat = " ".join(str(text).split())
+    return flat if len(flat) <= width else flat[: width - 3] + "..."
+
+
 # -- show --------------------------------------------------------------------------------------------------
 @dataset_app.command()
 def show(
@@ -198,12 +242,13 @@ def show(
 
     if (entry_id is None) == (floorplan is None):
         fail("give either an entry ID or --floorplan NAME (one of them)")
+    check_outputs({"--out": out}, _dataset_files(path))
     entry = None
     try:
         if entry_id is not None:
             entry = next((e for e in ds.iter_entries(path) if e.get("id") == entry_id), None)
             if entry is None:
-                fail(f"no entry with id {entry_id!r} in the dataset")
+                fail(f"no entry with id {entry_id!r} in the dataset (lang2sym dataset list shows the ids)")
             floorplan = str(entry.get("floorplan"))
         plan = ds.load_floorplan(floorplan, path)
     except ValueError as exc:  # DatasetError, unknown floor plan, broken plan file
@@ -220,8 +265,6 @@ def show(
 def _save(figure: Figure, out: Path) -> None:
     from lang2sym.io.atomic import save_figure
 
-    if not out.parent.is_dir():
-        fail(f"--out {out}: directory {out.parent} does not exist")
     try:
         save_figure(figure, out, dpi=150, bbox_inches="tight")
     except ValueError as exc:
@@ -257,11 +300,15 @@ def generate(
     from lang2sym.realizer.templates import GenerationError, generate, read_inputs, write_entries
 
     try:
+        root = dataset_root(path)
         if out is None:
-            default = dataset_root(path).joinpath("guidance", "template.jsonl")
+            default = root.joinpath("guidance", "template.jsonl")
             if not isinstance(default, Path):
                 fail(f"{_where(path)} is not a directory that can be written to; give --out FILE")
             out = default
+        # what generate reads: the floor plans and the splits (it writes guidance/template.jsonl itself)
+        read = [Path(str(root.joinpath(name))) for name in ("floorplans", "splits.json")]
+        check_outputs({"--out": out}, read, parents=False)  # write_entries makes the folder
         plans, splits = read_inputs(path)
         entries = generate(plans, splits, n, seed)
     except DatasetError as exc:

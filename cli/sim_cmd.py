@@ -12,7 +12,8 @@ from typing import Annotated
 
 import typer
 
-from .errors import fail
+from .errors import fail, failing_on
+from .output import check_outputs
 
 sim_app = typer.Typer(
     help="TrustNav: a robot learns how far to trust bystanders' spoken directions (PPO; the sim extra).",
@@ -44,6 +45,13 @@ HearingOption = Annotated[
         "and confidences (ablation, faster).",
     ),
 ]
+
+
+def _check_seed(seed: int) -> None:
+    from lang2sym.sim.train import check_seed
+
+    with failing_on(ValueError, prefix="--seed: "):
+        check_seed(seed)
 
 
 def _env_config(profile: str, mode: str, hearing: str, **options):
@@ -83,13 +91,22 @@ def train_command(
     ] = "sampled",
     threads: Annotated[int, typer.Option("--threads", min=1, help="torch threads.")] = 1,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="Show a progress bar.")] = True,
+    overwrite: Annotated[
+        bool, typer.Option("--overwrite", help="Replace the run already in --out (when training has ended).")
+    ] = False,
 ) -> None:
-    """Train PPO; save the model, config.json and the training logs in --out."""
+    """Train PPO; save the model, config.json and the training logs in --out.
+
+    The run is written into a temporary folder beside --out and renamed at the end: an interrupted or failed
+    run leaves an existing --out as it was, and no partial folder.
+    """
     from dataclasses import replace
 
     from lang2sym.sim.rewards import REWARD_SCHEMES
+    from lang2sym.sim.runs import RunError, check_new_run
     from lang2sym.sim.train import PPOSettings, default_reward, train
 
+    _check_seed(seed)
     if reward_scheme is not None and reward_scheme not in REWARD_SCHEMES:
         fail(f"--reward must be one of {', '.join(REWARD_SCHEMES)}, got {reward_scheme!r}")
     reward = default_reward(mode)
@@ -98,10 +115,11 @@ def train_command(
     if not trust_reward:
         reward = replace(reward, w_o=0.0, w_c=0.0)
     config = _env_config(profile, mode, hearing, reward=reward, start_target=start_target, memory=memory)
-    if out.exists() and not out.is_dir():
-        fail(f"--out {out} exists and is not a directory")
+    with failing_on(RunError, prefix="--out "):
+        check_new_run(out, overwrite)  # before the training, not after it
     settings = replace(PPOSettings(), n_envs=n_envs, torch_threads=threads)
-    saved = train(out, config, timesteps, seed, settings, progress=progress)
+    with failing_on(RunError, prefix="--out "):
+        saved = train(out, config, timesteps, seed, settings, progress=progress, overwrite=overwrite)
     typer.echo(
         f"trained {saved['timesteps']:,} steps in {saved['train_seconds']:.1f} s "
         f"({saved['steps_per_second']:,.0f} steps/s, {saved['episodes']:,} episodes); saved {out}/"
@@ -165,6 +183,7 @@ def evaluate_command(
 
     if decode not in DECODINGS:  # refused for a baseline too, where it would do nothing
         fail(f"--decode must be one of {', '.join(DECODINGS)}, got {decode!r}")
+    _check_seed(seed)
     where = {"profile": profile, "mode": mode, "hearing": hearing, "split": split, "floorplan": floorplan}
     try:
         reports = [_evaluate_one(p, episodes, seed, policy_seed, decode, where) for p in policy]
@@ -190,6 +209,8 @@ def _evaluate_one(policy: str, episodes: int, seed: int, policy_seed: int, decod
         return evaluate_one(policy, episodes, seed, policy_seed, decode, **where)
     except ValueError as exc:
         raise ValueError(f"--policy {policy}: {exc}") from exc
+    except (TypeError, KeyError) as exc:  # a run folder whose config.json holds no env arguments we know
+        raise ValueError(f"{policy}: config.json is not a run's: {exc}") from exc
 
 
 def report_json(report: dict) -> dict:
@@ -227,6 +248,7 @@ def plot_command(
     from lang2sym.sim.plotting import plot_run
     from lang2sym.sim.runs import RunError
 
+    check_outputs({"--out": out}, [run])
     try:
         plot_run(run, out, window)
     except RunError as exc:

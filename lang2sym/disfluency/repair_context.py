@@ -11,12 +11,11 @@ from bisect import bisect_left
 from typing import Final
 
 from ..pipeline.features import TokenFeatures, first_from, last_before
-from ..rules.categories import SCOPE_DEFAULTS, Scope
-from ..rules.lexicon import BIT, CAPITAL, PUNCT, SPACE, Lexicon, bits
+from ..rules.categories import Scope, default_scope
+from ..rules.lexicon import CAPITAL, PUNCT, SPACE, Lexicon, bits
 
 #: The scope of an editing term whose rule declares none, and of a filler alone as interregnum.
-TERM_SCOPE: Final = SCOPE_DEFAULTS["editing_term"][0]
-FUNCTION_WORD: Final = BIT["function_word"]
+TERM_SCOPE: Final = default_scope("editing_term")
 
 
 class RepairWords:
@@ -49,7 +48,7 @@ class RepairContext:
     ):
         self.lexicon = lexicon
         self.lists = words
-        self.f = f
+        self.features = f
         self.texts, self.words, self.masks, self.spaces = f.texts, f.norms, f.masks, f.spaces
         self.sent_start = f.sent_start
         self.fillers, self.skip = fillers, skip
@@ -132,7 +131,7 @@ class RepairContext:
         found_stops = self._stops.get(categories)
         if found_stops is None:
             found_stops = self._stops[categories] = set()
-            words, masks, heads, mask = self.words, self.masks, self.f.heads, bits(*categories)
+            words, masks, heads, mask = self.words, self.masks, self.features.heads, bits(*categories)
             for i in range(len(words)):
                 if (masks[i] | heads[i]) & mask:
                     found = self.lexicon.match(words, i, categories)

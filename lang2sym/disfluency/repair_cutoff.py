@@ -3,19 +3,15 @@ restart that repeats what came before the fragment drops that too ("go str-- go 
 
 from __future__ import annotations
 
-from typing import Final
-
-from ..rules.lexicon import BIT
+from ..symbolizer.classes import CUTOFF
 from .base import RawRepair
 from .repair_context import RepairContext
-
-CUTOFF: Final = BIT["cutoff"]
 
 
 def cutoffs(ctx: RepairContext, word_ids: list[int], used: set[int]) -> list[RawRepair]:
     """The cut-off repairs among the words ``word_ids`` (token indices), none in ``used``."""
     repairs = []
-    words, sent_start, masks, heads = ctx.words, ctx.sent_start, ctx.masks, ctx.f.heads
+    words, sent_start, masks, heads = ctx.words, ctx.sent_start, ctx.masks, ctx.features.heads
     for n, i in enumerate(word_ids):
         if not (masks[i] | heads[i]) & CUTOFF or i in used:
             continue
