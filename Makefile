@@ -38,7 +38,7 @@ $(STAMP): pyproject.toml $(ENGINE) | $(VENV)/bin/python
 	# torch first, pinned: 2.13.0 is the CPU wheel on this machine's disk; unpinned, the sim extra's
 	# stable-baselines3 would pull a multi-GB CUDA build.
 	$(PIP) torch==2.13.0
-	$(PIP) -e ".[dev,plot,audio,sim,dask]"
+	$(PIP) -e ".[dev,plot,audio,sim,dask,video]"
 	touch $@ $(DEMO_STAMP)
 
 # System packages the audio tests use (espeak-ng speaks test WAVs, sox converts them; the asterisk prompts
