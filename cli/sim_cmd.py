@@ -208,9 +208,9 @@ def _evaluate_one(policy: str, episodes: int, seed: int, policy_seed: int, decod
     try:
         return evaluate_one(policy, episodes, seed, policy_seed, decode, **where)
     except ValueError as exc:
+        if "config.json is not a run's" in str(exc):
+            raise
         raise ValueError(f"--policy {policy}: {exc}") from exc
-    except (TypeError, KeyError) as exc:  # a run folder whose config.json holds no env arguments we know
-        raise ValueError(f"{policy}: config.json is not a run's: {exc}") from exc
 
 
 def report_json(report: dict) -> dict:

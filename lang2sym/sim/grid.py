@@ -131,7 +131,12 @@ def evaluation_env(
     if ablation is not None:
         overrides["tau_h_ablation"] = ablation
     env_cfg.update(overrides)
-    return build_env(env_cfg, render_mode=render_mode), env_cfg, model
+    if model is None:
+        return build_env(env_cfg, render_mode=render_mode), env_cfg, model
+    try:
+        return build_env(env_cfg, render_mode=render_mode), env_cfg, model
+    except (TypeError, ValueError, KeyError) as exc:  # a config.json of the wrong shape or types
+        raise ValueError(f"{policy}: config.json is not a run's: {exc}") from exc
 
 
 def evaluate_one(
