@@ -54,22 +54,30 @@ class PPOSettings:
                 raise ValueError(f"PPOSettings.{name} must be >= 1, got {getattr(self, name)}")
 
 
+def default_reward(mode: str) -> RewardConfig:
+    """The reward of a mode: mode paper reproduces the paper's setup with its reward (scheme "paper", which
+    pays for following wrong guidance); mode gated, the default, pays for trust that was right."""
+    return RewardConfig.paper() if mode == "paper" else RewardConfig()
+
+
 def env_config(
     profile: str = "office",
-    mode: str = "paper",
+    mode: str = "gated",
     hearing: str = "symbolizer",
     reward: RewardConfig | None = None,
     world: WorldConfig | None = None,
     **options: Any,
 ) -> dict[str, Any]:
-    """The JSON form of TrustNavEnv's arguments (what a run directory's config stores)."""
+    """The JSON form of TrustNavEnv's arguments (what a run directory's config stores). The reward defaults
+    to :func:`default_reward` of the mode and the split to "train" (evaluation takes "heldout")."""
     get_profile(profile)
     return {
         "profile": profile,
         "mode": mode,
         "hearing": hearing,
-        "reward": asdict(reward or RewardConfig()),
+        "reward": asdict(reward or default_reward(mode)),
         "world": asdict(world or WorldConfig()),
+        "split": "train",
         **options,
     }
 
@@ -106,22 +114,29 @@ def train(
     settings: PPOSettings | None = None,
     progress: bool = True,
     overwrite: bool = False,
+    random_log: bool = True,
 ) -> dict[str, Any]:
     """Train PPO for ``timesteps`` steps on the env described by ``env`` (see :func:`env_config`); save the
-    model, config and training log in ``out``, plus a random-exploration log over as many steps. Returns
-    the saved config. The run is written as a unit (:func:`lang2sym.sim.runs.new_run`): a folder ``out``
-    that already holds files is a RunError unless ``overwrite``; a failed or interrupted run leaves it as it
-    was."""
+    model, config and training log in ``out``, plus (``random_log``) a random-exploration log over as many
+    steps. Returns the saved config. The run is written as a unit (:func:`lang2sym.sim.runs.new_run`): a
+    folder ``out`` that already holds files is a RunError unless ``overwrite``; a failed or interrupted run
+    leaves it as it was."""
     if timesteps < 1:
         raise ValueError(f"timesteps must be >= 1, got {timesteps}")
     check_seed(seed)
     build_env(env).close()  # fail fast on bad arguments, before a folder is made
     with new_run(out, overwrite) as folder:
-        return _train_into(folder, env, timesteps, seed, settings or PPOSettings(), progress)
+        return _train_into(folder, env, timesteps, seed, settings or PPOSettings(), progress, random_log)
 
 
 def _train_into(
-    out: Path, env: dict[str, Any], timesteps: int, seed: int, settings: PPOSettings, progress: bool
+    out: Path,
+    env: dict[str, Any],
+    timesteps: int,
+    seed: int,
+    settings: PPOSettings,
+    progress: bool,
+    random_log: bool = True,
 ) -> dict[str, Any]:
     import torch
     from stable_baselines3 import PPO
@@ -151,7 +166,8 @@ def _train_into(
     buffer = io.BytesIO()
     model.save(buffer)
     write_bytes(out / MODEL, buffer.getvalue())
-    write_log(out / RANDOM_LOG, random_exploration(env, model.num_timesteps, seed))
+    if random_log:  # the plots' baseline; as many env steps again, so the results grid skips it
+        write_log(out / RANDOM_LOG, random_exploration(env, model.num_timesteps, seed))
     config = {
         "profile": env["profile"],
         "mode": env["mode"],
