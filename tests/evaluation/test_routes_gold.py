@@ -16,7 +16,7 @@ from lang2sym.evaluation import CorpusError, routes
 from lang2sym.evaluation.routes_gold import GoldLine, check_join, load_gold, score
 
 #: measured after the fixes (docs/evaluation.md), minus a margin: raise them when the rules improve
-FLOORS = {"symbols_exact": 0.77, "confidence_exact": 0.52, "complete_agreement": 0.93, "unresolved_f1": 0.85}
+FLOORS = {"symbols_exact": 0.86, "confidence_exact": 0.57, "complete_agreement": 0.93, "unresolved_f1": 0.85}
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +39,7 @@ def test_the_shipped_gold_covers_lines_1_to_100_and_keeps_map_task_text_out():
 def test_the_scores_do_not_drop_below_the_floors(report):
     total = report.total
     figures = total.to_dict()
-    assert total.lines == 200 and total.decidable == 176 and total.with_symbols == 76
+    assert total.lines == 200 and total.decidable == 174 and total.with_symbols == 74
     assert figures["symbols_exact"] >= FLOORS["symbols_exact"]
     assert figures["confidence_exact"] >= FLOORS["confidence_exact"]
     assert figures["complete_agreement"] >= FLOORS["complete_agreement"]

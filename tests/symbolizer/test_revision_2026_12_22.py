@@ -22,6 +22,10 @@ STRAIGHT_AND_TURN_AROUND = [
     ("go back the way you came", "D", None),
     ("walk the way you came and turn right", "D R", None),
     ("the cinema's back the way you came", "", None),  # "the way you came" alone says where
+    # robot commands that reverse (SCOUT's real speakers): going back the way you came
+    ("okay can you move back about four feet", "D", None),
+    ("move back a half a foot, then turn left", "D L", None),
+    ("step back a bit and go straight", "D U", None),
 ]
 
 ONE_D = [
