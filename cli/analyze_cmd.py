@@ -16,7 +16,7 @@ from lang2sym.trust import TrustConfig
 
 from .batch import dumps, output_record
 from .errors import fail
-from .output import check_outputs, output_stream, progress, summary
+from .output import audio_progress, check_outputs, output_stream, progress, summary
 from .records import InputError, Record, input_format, open_input, read_records
 
 #: A recording's own fields in a manifest row; every other field is carried into its record.
@@ -126,7 +126,10 @@ def _one(symbolizer, file: str, transcript, words, fmt, output, plot) -> None:
     from lang2sym.audio import AudioError, AudioRequest, analyze_many
 
     try:
-        guidance = next(analyze_many(symbolizer, [AudioRequest(file, transcript, words)]))
+        with audio_progress("recognizing") as report:
+            guidance = next(
+                analyze_many(symbolizer, [AudioRequest(file, transcript, words)], progress=report)
+            )
     except AudioError as exc:
         fail(str(exc))
     record = guidance.to_dict()

@@ -18,6 +18,7 @@ from lang2sym.io.atomic import Terminated, atomic_write, file_identity, replaced
 from .errors import fail, say
 
 PROGRESS_MIN = 200  # show a progress bar only for inputs at least this long
+LONG_AUDIO_S = 60.0  # show a progress bar for one recording only when it is at least this long
 
 
 @contextmanager
@@ -107,6 +108,33 @@ def progress(total: int | None, label: str, minimum: int = PROGRESS_MIN) -> Iter
         return
     with typer.progressbar(length=total, label=label, file=sys.stderr) as bar:
         yield bar.update
+
+
+@contextmanager
+def audio_progress(label: str, minimum_s: float = LONG_AUDIO_S) -> Iterator[Callable[[float, float], None]]:
+    """A progress bar in seconds of audio for one recording, opened at the first report (when the length
+    is known) if the recording is at least ``minimum_s`` long and stderr is a terminal; yields the
+    ``progress(done_s, total_s)`` callback the audio front end calls."""
+    bar = None
+    shown = 0
+
+    def report(done_s: float, total_s: float) -> None:
+        nonlocal bar, shown
+        if bar is None:
+            if total_s < minimum_s or not sys.stderr.isatty():
+                return
+            bar = typer.progressbar(length=int(round(total_s)), label=label, file=sys.stderr)
+            bar.__enter__()
+        step = int(round(done_s)) - shown
+        if step > 0:
+            bar.update(step)
+            shown += step
+
+    try:
+        yield report
+    finally:
+        if bar is not None:
+            bar.__exit__(None, None, None)
 
 
 def count(n: int, noun: str) -> str:

@@ -7,7 +7,7 @@ transcript, or recognition with the route-guidance language model. Pauses are me
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import replace
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
@@ -47,22 +47,29 @@ MISMATCH_SHARE = 0.3
 #: speech is about 15 characters a second (spaces included); more than 40 is another text. Checked before
 #: alignment, whose cost grows with the transcript: a 1.2 MB transcript for 3 s took 181 s and 6.9 GB.
 MAX_CHARS_PER_S = 40
+#: ``progress(done_s, total_s)``: seconds of the recording recognised so far, of how many.
+Progress = Callable[[float, float], None]
 _CHARS_SLACK = 200
 
 
 def analyze_audio(
-    source: Any, transcript: str | None = None, words: Any = None, config: TrustConfig | None = None
+    source: Any,
+    transcript: str | None = None,
+    words: Any = None,
+    config: TrustConfig | None = None,
+    progress: Progress | None = None,
 ) -> Guidance:
     """Analyse one recording: a path or a ``(samples, sample_rate)`` pair.
 
     ``transcript`` (text, may hold ``<pause>`` marks) is aligned to the audio; ``words`` (a JSON path or
     parsed JSON: ours, Whisper- or Vosk-style) gives the timings directly; with neither, the words are
-    recognised. ``config`` sets the affect values and ``min_pause_s``. Raises :class:`AudioError`, naming the
-    input, for audio or timings that cannot be used.
+    recognised. ``config`` sets the affect values and ``min_pause_s``. ``progress(done_s, total_s)``, if
+    given, is called as recognition gets through a recording (after each chunk of a long one). Raises
+    :class:`AudioError`, naming the input, for audio or timings that cannot be used.
     """
     from lang2sym.trust import TrustConfig
 
-    return analyze(_symbolizer(config or TrustConfig()), AudioRequest(source, transcript, words))
+    return analyze(_symbolizer(config or TrustConfig()), AudioRequest(source, transcript, words), progress)
 
 
 @lru_cache(maxsize=4)
@@ -73,24 +80,28 @@ def _symbolizer(config: TrustConfig) -> Symbolizer:
 
 
 def analyze_many(
-    symbolizer: Symbolizer, requests: Iterable[AudioRequest | Any], errors: str = "raise"
+    symbolizer: Symbolizer,
+    requests: Iterable[AudioRequest | Any],
+    errors: str = "raise",
+    progress: Progress | None = None,
 ) -> Iterator[Guidance | AudioError]:
     """Analyse recordings in order. ``errors="return"`` yields each :class:`AudioError` in its input's place
-    (so a batch goes on past a bad file) instead of raising it."""
+    (so a batch goes on past a bad file) instead of raising it. ``progress``: as for :func:`analyze_audio`,
+    per recording."""
     if errors not in ("raise", "return"):
         raise ValueError(f"errors must be 'raise' or 'return', got {errors!r}")
     for request in requests:
         if not isinstance(request, AudioRequest):
             request = AudioRequest(request)
         try:
-            yield analyze(symbolizer, request)
+            yield analyze(symbolizer, request, progress)
         except AudioError as exc:
             if errors == "raise":
                 raise
             yield exc
 
 
-def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
+def analyze(symbolizer: Symbolizer, request: AudioRequest, progress: Progress | None = None) -> Guidance:
     """One request with ``symbolizer`` (its config gives the affects and ``min_pause_s``)."""
     label = request.label()
     if request.transcript is not None and request.words is not None:
@@ -99,7 +110,7 @@ def analyze(symbolizer: Symbolizer, request: AudioRequest) -> Guidance:
     _check_transcript_length(request.transcript, audio.duration_s, label)
     notes: list[str] = []
     vad = activity(audio.samples)
-    base, spans, heard, source, fit = _timings(audio, request, label, notes, vad)
+    base, spans, heard, source, fit = _timings(audio, request, label, notes, vad, progress)
     level = energy(audio.samples)
     if source == "alignment" and not any("voice activity" in n for n in notes):
         share = uncovered_speech(vad, [(h.start, h.end) for h in heard if h.token is not None])
@@ -178,7 +189,12 @@ def signal_notes(audio: Audio) -> list[str]:
 
 
 def _timings(
-    audio: Audio, request: AudioRequest, label: str, notes: list[str], vad: Activity
+    audio: Audio,
+    request: AudioRequest,
+    label: str,
+    notes: list[str],
+    vad: Activity,
+    progress: Progress | None = None,
 ) -> tuple[str, list[tuple[int, int]], list[Heard], str, float]:
     """(base text, token spans in it, heard items, source, route-LM fit: recognition only) from the best
     timing source the request has."""
@@ -194,7 +210,7 @@ def _timings(
             tokens = tokenize(request.transcript)
             heard = align(audio.samples, tokens, notes, vad)
             return request.transcript, [(t.start, t.end) for t in tokens], heard, "alignment", 0.0
-        recognition = recognize(audio.samples)
+        recognition = recognize(audio.samples, vad, progress)
     except AudioError as exc:
         raise AudioError(f"{label}: {exc}") from None
     base, spans = _joined([h.word for h in recognition.heard])

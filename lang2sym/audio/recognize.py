@@ -16,13 +16,17 @@ as on unrelated human speech (benchmarks/audio_real.py, the recognition rows).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..guidance import WordTiming
 from . import sphinx
+from .chunks import chunk_bounds
+from .reading import RATE
 from .types import Heard
+from .vad import Activity
 
 #: Mean LM log score per word (x100) under which an utterance is out of domain: on 16 espeak-ng route
 #: sentences it was -1 to -3, on 24 asterisk prompts (no route talk) -2 to -7.
@@ -69,15 +73,31 @@ def decoder(kind: str = "route"):
     return Decoder(lm=str(model), dict=str(dictionary_for(model)), dither=True, seed=1, loglevel="FATAL")
 
 
-def recognize(samples: np.ndarray) -> Recognition:
-    """The words (fillers included) recognised in ``samples`` (16 kHz), each its own token; confidences."""
-    route = sphinx.decode(decoder("route"), samples, scores=True) or []
-    general = sphinx.decode(decoder("general"), samples, scores=True) or []
-    confidences = word_confidences(route, general)
-    heard = [
-        Heard(w.word, w.start, w.end, k, c) for k, (w, c) in enumerate(zip(route, confidences, strict=True))
-    ]
-    lm = [w.lm_score for w in route if w.lm_score is not None]
+def recognize(
+    samples: np.ndarray, vad: Activity | None = None, progress: Callable[[float, float], None] | None = None
+) -> Recognition:
+    """The words (fillers included) recognised in ``samples`` (16 kHz), each its own token; confidences.
+
+    With ``vad``, a long recording is decoded in chunks cut in its silences (:mod:`.chunks`), each word's
+    times shifted back to the recording's clock. ``progress(done_s, total_s)`` is called after each chunk.
+    """
+    duration = len(samples) / RATE
+    heard: list[Heard] = []
+    confidences: list[float] = []
+    lm: list[float] = []
+    for a, b in chunk_bounds(vad, duration):
+        first, last = int(round(a * RATE)), int(round(b * RATE))
+        part, offset, end = samples[first:last], first / RATE, last / RATE
+        route = sphinx.decode(decoder("route"), part, scores=True) or []
+        general = sphinx.decode(decoder("general"), part, scores=True) or []
+        said = word_confidences(route, general)
+        for w, c in zip(route, said, strict=True):
+            start = min(w.start + offset, end)
+            heard.append(Heard(w.word, start, max(start, min(w.end + offset, end)), len(heard), c))
+        confidences += said
+        lm += [w.lm_score for w in route if w.lm_score is not None]
+        if progress is not None:
+            progress(end, duration)
     fit = 100 * float(np.mean(lm)) if lm else IN_DOMAIN_AT - 1
     return Recognition(heard, float(np.mean(confidences)) if confidences else 0.0, fit)
 
