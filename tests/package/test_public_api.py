@@ -76,7 +76,7 @@ SIGNATURES = {
     "lang2sym.trust.symbol_confidence": "cue_types config",
     "lang2sym.trust.tau_h": "confidences",
     "lang2sym.io.atomic.atomic_write": "path mode encoding newline",
-    "lang2sym.audio.analyze_many": "symbolizer requests errors",
+    "lang2sym.audio.analyze_many": "symbolizer requests errors progress",
     "lang2sym.symbolize": "text config",
 }
 
