@@ -67,17 +67,17 @@ def activity(samples: np.ndarray) -> Activity:
     """
     vad = detector()
     x = np.asarray(samples, dtype=np.float32)
-    x = x - np.float32(x.mean()) if len(x) else x
-    peak = float(np.max(np.abs(x))) if len(x) else 0.0
-    if peak > 0:
-        x = x * np.float32(0.5 / peak)
+    # offset and scale applied a window at a time: no whole-recording copies on long files
+    mean = np.float32(x.mean()) if len(x) else np.float32(0.0)
+    peak = float(max(np.max(x) - mean, mean - np.min(x))) if len(x) else 0.0
+    scale = np.float32(0.5 / peak) if peak > 0 else np.float32(1.0)
     n = len(x) // WINDOW
     buf = np.zeros(WINDOW, dtype=np.float32)
     view = memoryview(buf.data)
     prob = np.empty(n + (len(x) % WINDOW > 0), dtype=np.float32)
     for i in range(len(prob)):
         part = x[i * WINDOW : (i + 1) * WINDOW]
-        buf[: len(part)] = part
+        buf[: len(part)] = (part - mean) * scale
         buf[len(part) :] = 0.0
         prob[i] = vad.process(view)
     return Activity(prob, len(x) / RATE)
