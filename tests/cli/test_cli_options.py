@@ -77,7 +77,10 @@ def test_version_names_the_engine():
         (("dataset", "eval", "--split", "x"), "lang2sym dataset eval: error: --split 'x'"),
         (("eval", "ami", "--data", "/no/such.jsonl"), "lang2sym eval ami: error: /no/such.jsonl"),
         (("analyze", "/no/such.wav"), "lang2sym analyze: error: /no/such.wav: no such file"),
-        (("sim", "evaluate", "--policy", "x"), "lang2sym sim evaluate: error: --policy x: unknown policy 'x'"),
+        (
+            ("sim", "evaluate", "--policy", "x"),
+            "lang2sym sim evaluate: error: --policy x: unknown policy 'x'",
+        ),
     ],
 )
 def test_every_command_says_errors_the_same_way(args, prefix):
