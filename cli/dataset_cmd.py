@@ -146,18 +146,7 @@ def evaluate(
     path: DataOption = None,
 ) -> None:
     """Score lang2sym.Symbolizer: exact symbols, exact confidences, tau_h error and task success."""
-    from lang2sym import datasets as ds
-
-    if split != "all" and split not in ds.SPLITS:
-        fail(f"--split {split!r} is not one of {', '.join(ds.SPLITS)}, all")
-    if origin is not None and origin not in ds.ORIGINS:
-        fail(f"--origin {origin!r} is not one of {', '.join(ds.ORIGINS)}")
-    try:
-        df = ds.load(None if split == "all" else split, path)
-    except ds.DatasetError as exc:
-        fail(str(exc))
-    if origin is not None:
-        df = df[df["origin"] == origin]
+    df = _selected(split, origin, path)
     if df.empty:
         fail(
             f"{_where(path)}: no entries with split {split!r}" + (f" and origin {origin!r}" if origin else "")
@@ -187,6 +176,21 @@ def evaluate(
     typer.echo("\n".join(lines))
 
 
+def _selected(split: str, origin: str | None, path: Path | None) -> Any:
+    """The entries of ``split`` ("all" for every split) and ``origin`` (None: both), checked options."""
+    from lang2sym import datasets as ds
+
+    if split != "all" and split not in ds.SPLITS:
+        fail(f"--split {split!r} is not one of {', '.join(ds.SPLITS)}, all")
+    if origin is not None and origin not in ds.ORIGINS:
+        fail(f"--origin {origin!r} is not one of {', '.join(ds.ORIGINS)}")
+    try:
+        df = ds.load(None if split == "all" else split, path)
+    except ds.DatasetError as exc:
+        fail(str(exc))
+    return df if origin is None else df[df["origin"] == origin]
+
+
 def _numbers(values: list[float]) -> str:
     return "[" + " ".join(f"{v:g}" for v in values) + "]"
 
@@ -199,18 +203,7 @@ def list_entries(
     path: DataOption = None,
 ) -> None:
     """List the entries: id, split, origin, floor plan and the start of the text (ids for `dataset show`)."""
-    from lang2sym import datasets as ds
-
-    if split != "all" and split not in ds.SPLITS:
-        fail(f"--split {split!r} is not one of {', '.join(ds.SPLITS)}, all")
-    if origin is not None and origin not in ds.ORIGINS:
-        fail(f"--origin {origin!r} is not one of {', '.join(ds.ORIGINS)}")
-    try:
-        df = ds.load(None if split == "all" else split, path)
-    except ds.DatasetError as exc:
-        fail(str(exc))
-    if origin is not None:
-        df = df[df["origin"] == origin]
+    df = _selected(split, origin, path)
     lines = [
         "\t".join((str(row.id), str(row.split), str(row.origin), str(row.floorplan), _shortened(row.text)))
         for row in df.itertuples()
