@@ -21,6 +21,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from audio_wer import edit_distance
 from machine import machine
 
 RATE = 16_000
@@ -85,12 +86,7 @@ def recording(sentences: list[np.ndarray], seconds: float, path: Path) -> list[s
 
 def wer(truth: list[str], heard: list[str]) -> float:
     """Word error rate: edit distance (fillers and unclear marks count as words) over the truth's length."""
-    row = list(range(len(heard) + 1))
-    for k, t in enumerate(truth, 1):
-        prev, row[0] = row[0], k
-        for j, h in enumerate(heard, 1):
-            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (t != h))
-    return row[-1] / max(len(truth), 1)
+    return edit_distance(truth, heard) / max(len(truth), 1)
 
 
 def measure(path: Path, whole: bool) -> dict:
